@@ -1,0 +1,12 @@
+# Benchmarks are separate programs, never timed assertions in tests (docs/benchmarks.md).
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "denseBed: Google Benchmark not found; benchmarks are skipped")
+  return()
+endif()
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench*.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE denseBed::closures benchmark::benchmark)
+endforeach()

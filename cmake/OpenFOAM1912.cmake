@@ -1,0 +1,25 @@
+# Imported target OpenFOAM::core for Debian's OpenFOAM v1912 binaries plus the headers of the
+# dev overlay made by tools/setup/setup-openfoam-dev.sh (platform.md §2c).
+set(DENSEBED_OPENFOAM_SRC "" CACHE PATH "OpenFOAM v1912 src/ tree with lnInclude (made by ./Allwmake)")
+set(DENSEBED_HAVE_OPENFOAM OFF)
+if(DENSEBED_OPENFOAM_SRC AND EXISTS "${DENSEBED_OPENFOAM_SRC}/OpenFOAM/lnInclude/fvCFD.H")
+  set(DENSEBED_HAVE_OPENFOAM ON)
+elseif(DENSEBED_OPENFOAM_SRC AND EXISTS "${DENSEBED_OPENFOAM_SRC}/finiteVolume/lnInclude/fvCFD.H")
+  set(DENSEBED_HAVE_OPENFOAM ON)
+endif()
+if(DENSEBED_HAVE_OPENFOAM)
+  foreach(l OpenFOAM finiteVolume meshTools)
+    find_library(OF_${l} ${l} PATHS /usr/lib NO_DEFAULT_PATH REQUIRED)
+  endforeach()
+  add_library(OpenFOAM::core INTERFACE IMPORTED)
+  target_include_directories(OpenFOAM::core SYSTEM INTERFACE
+    ${DENSEBED_OPENFOAM_SRC}/OpenFOAM/lnInclude ${DENSEBED_OPENFOAM_SRC}/OSspecific/POSIX/lnInclude
+    ${DENSEBED_OPENFOAM_SRC}/finiteVolume/lnInclude ${DENSEBED_OPENFOAM_SRC}/meshTools/lnInclude)
+  target_compile_definitions(OpenFOAM::core INTERFACE OPENFOAM=1912 WM_DP WM_LABEL_SIZE=32 NoRepository)
+  target_compile_options(OpenFOAM::core INTERFACE -m64 -pthread -ftemplate-depth-100)
+  target_link_options(OpenFOAM::core INTERFACE -pthread "LINKER:--add-needed" "LINKER:--no-as-needed")
+  target_link_libraries(OpenFOAM::core INTERFACE ${OF_finiteVolume} ${OF_meshTools} ${OF_OpenFOAM} dl m)
+  message(STATUS "denseBed: OpenFOAM v1912 headers from ${DENSEBED_OPENFOAM_SRC}")
+else()
+  message(STATUS "denseBed: no OpenFOAM v1912 headers (run ./Allwmake); OpenFOAM parts are skipped")
+endif()

@@ -1,0 +1,45 @@
+#pragma once
+// Soft-sphere linear spring-dashpot with a Coulomb slider: the derived parameters of thesis Table 2.1
+// (Cundall & Strack 1979 in the form of van der Hoef et al. 2006; models.md §2.4, §2.6).
+// A wall is a partner of infinite mass: use reducedMassWithWall.
+
+namespace denseBed::closures::contact {
+
+// T1-5: m_ab = (1/m_a + 1/m_b)^-1.
+double reducedMass(double massA, double massB);
+// Wall as partner: m_b -> inf, so m_ab = m_a (models.md §2.5).
+double reducedMassWithWall(double massA);
+
+// T1-3: eta_n = -2 ln(e_n) sqrt(m_ab k_n) / sqrt(pi^2 + ln^2 e_n); 2 sqrt(m_ab k_n) if e_n = 0 [kg/s].
+double normalDamping(double normalRestitution, double normalStiffness, double reducedMass);
+// T1-4: eta_t = -2 ln(e_t) sqrt(2/7 m_ab k_t) / sqrt(pi^2 + ln^2 e_t); 2 sqrt(2/7 m_ab k_t) if e_t = 0 [kg/s].
+double tangentialDamping(double tangentialRestitution, double tangentialStiffness, double reducedMass);
+// T1-11: k_t = (2/7) k_n (pi^2 + ln^2 e_t)/(pi^2 + ln^2 e_n): equal normal and tangential periods [N/m].
+double tangentialStiffness(double normalStiffness, double normalRestitution, double tangentialRestitution);
+// T1-12 with T1-14 (B_2 = 1/m_ab): t_n = sqrt((pi^2 + ln^2 e_n) m_ab / k_n) [s].
+double normalContactTime(double normalStiffness, double normalRestitution, double reducedMass);
+// T1-13 with T1-14 (B_1 = 7/(2 m_ab)): t_t = sqrt((pi^2 + ln^2 e_t) 2 m_ab / (7 k_t)) [s].
+double tangentialContactTime(double tangentialStiffness, double tangentialRestitution, double reducedMass);
+// DEM step resolving a contact in `stepsPerContact` steps. The thesis used t_c/17 to t_c/50; the
+// default 20 follows models.md §2.6 ("Delta t_DEM <= t_c,n/20").
+double recommendedTimeStep(double contactTime, double stepsPerContact = 20.0);
+// Largest overlap of a head-on collision at approach speed v: v sqrt(m_ab/k_n) exp(...) bound, taken
+// as the undamped amplitude v sqrt(m_ab/k_n) (an upper bound for e_n <= 1) [m].
+double maximumOverlap(double normalStiffness, double reducedMass, double approachSpeed);
+
+// Everything the DEM needs for one pair (or particle-wall) of materials, derived once.
+struct SpringDashpotParameters {
+    double normalStiffness;       // k_n [N/m]
+    double tangentialStiffness;   // k_t [N/m], T1-11
+    double normalDamping;         // eta_n [kg/s], T1-3
+    double tangentialDamping;     // eta_t [kg/s], T1-4
+    double friction;              // mu_f [-], Coulomb limit T1-16/17
+    double normalContactTime;     // [s], T1-12
+    double tangentialContactTime; // [s], T1-13
+};
+
+// k_n, e_n, e_t, mu_f and the reduced mass of the pair -> all derived parameters.
+SpringDashpotParameters springDashpot(double normalStiffness, double normalRestitution,
+                                      double tangentialRestitution, double friction, double reducedMass);
+
+}  // namespace denseBed::closures::contact

@@ -1,0 +1,14 @@
+# GoogleTest suites, registered with ctest one test per case, labelled by layer.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# closures: tests/closures/<family>/*Test.cpp, one executable for the whole library.
+file(GLOB_RECURSE closure_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/closures/*Test.cpp)
+add_executable(closuresTests ${closure_tests})
+target_link_libraries(closuresTests PRIVATE denseBed::closures GTest::gmock GTest::gtest_main)
+target_compile_definitions(closuresTests PRIVATE
+  DENSEBED_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/closures/data")
+gtest_discover_tests(closuresTests PROPERTIES LABELS closures DISCOVERY_TIMEOUT 60)
+
+# CLI: run the installed tool as a user would, and check what it prints.
+add_subdirectory(cli)

@@ -1,0 +1,13 @@
+# The CLI run as a user would: exit status and printed numbers (PASS_REGULAR_EXPRESSION).
+function(add_cli_test name regex)
+  add_test(NAME cli.${name} COMMAND denseBed ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS cli)
+endfunction()
+function(add_cli_fail_test name regex)
+  add_test(NAME cli.${name} COMMAND denseBed ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "${regex}" LABELS "cli;badInput")
+endfunction()
+file(GLOB cli_test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(f ${cli_test_lists})
+  include(${f})
+endforeach()
