@@ -21,6 +21,8 @@ include(CTest)
 include(cmake/OpenFOAM1912.cmake)
 
 add_subdirectory(coupling/closures)
+add_subdirectory(coupling/cfdDem)
+add_subdirectory(liggghts-plugins)
 add_subdirectory(tools/cli)
 add_subdirectory(bench)
 if(BUILD_TESTING)

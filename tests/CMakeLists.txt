@@ -12,3 +12,6 @@ gtest_discover_tests(closuresTests PROPERTIES LABELS closures DISCOVERY_TIMEOUT 
 
 # CLI: run the installed tool as a user would, and check what it prints.
 add_subdirectory(cli)
+
+# LIGGGHTS styles.
+add_subdirectory(liggghts)

@@ -1,0 +1,12 @@
+# libdenseCfdDem: the OpenFOAM-free half of the CFD-DEM coupling (what the DEM side reads of the gas).
+file(GLOB_RECURSE cfddem_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(cfddem_sources)
+  add_library(denseCfdDem SHARED ${cfddem_sources})
+  target_include_directories(denseCfdDem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(denseCfdDem PUBLIC denseBed::closures)
+else()
+  add_library(denseCfdDem INTERFACE)
+  target_include_directories(denseCfdDem INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(denseCfdDem INTERFACE denseBed::closures)
+endif()
+add_library(denseBed::cfdDem ALIAS denseCfdDem)

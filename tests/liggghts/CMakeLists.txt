@@ -1,0 +1,19 @@
+# LIGGGHTS styles: GoogleTest against analytic collisions, and bad style lines run out of process.
+file(GLOB_RECURSE liggghts_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
+add_executable(liggghtsTests ${liggghts_tests})
+target_include_directories(liggghtsTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(liggghtsTests PRIVATE denseBed::liggghtsStyles GTest::gmock GTest::gtest_main)
+gtest_discover_tests(liggghtsTests PROPERTIES LABELS liggghts DISCOVERY_TIMEOUT 60)
+
+# Each tests/liggghts/badInput/<name>.in starts with "# expect: <regex>" (style.md convention 8):
+# LIGGGHTS' error->all exits, so the message is checked on the process output.
+file(GLOB bad_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/badInput/*.in)
+foreach(in ${bad_inputs})
+  get_filename_component(name ${in} NAME_WE)
+  file(STRINGS ${in} first LIMIT_COUNT 1)
+  string(REGEX REPLACE "^# expect: " "" expect "${first}")
+  add_test(NAME liggghts.badInput.${name} COMMAND denseLiggghts -in ${in} -log none
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(liggghts.badInput.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expect}"
+                       LABELS "liggghts;badInput" TIMEOUT 30)
+endforeach()
