@@ -35,7 +35,7 @@ double normalDamping(double en, double kn, double mab) {
     requirePositive("contact::normalDamping", "normalStiffness", kn);
     requirePositive("contact::normalDamping", "reducedMass", mab);
     if (en == 0.0) return 2.0 * std::sqrt(mab * kn);
-    return -2.0 * std::log(en) * std::sqrt(mab * kn) / std::sqrt(periodFactor(en));
+    return 2.0 * std::fabs(std::log(en)) * std::sqrt(mab * kn) / std::sqrt(periodFactor(en));  // ln e <= 0
 }
 
 double tangentialDamping(double et, double kt, double mab) {
@@ -44,7 +44,7 @@ double tangentialDamping(double et, double kt, double mab) {
     requirePositive("contact::tangentialDamping", "reducedMass", mab);
     const double effectiveMass = 2.0 / 7.0 * mab;
     if (et == 0.0) return 2.0 * std::sqrt(effectiveMass * kt);
-    return -2.0 * std::log(et) * std::sqrt(effectiveMass * kt) / std::sqrt(periodFactor(et));
+    return 2.0 * std::fabs(std::log(et)) * std::sqrt(effectiveMass * kt) / std::sqrt(periodFactor(et));
 }
 
 double tangentialStiffness(double kn, double en, double et) {
