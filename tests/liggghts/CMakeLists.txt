@@ -17,3 +17,9 @@ foreach(in ${bad_inputs})
   set_tests_properties(liggghts.badInput.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expect}"
                        LABELS "liggghts;badInput" TIMEOUT 30)
 endforeach()
+
+# Serial against mpirun -np 2: the same trajectories (tests/liggghts/mpi/compare_serial_np2.sh).
+add_test(NAME liggghts.mpi.serialMatchesTwoRanks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_serial_np2.sh $<TARGET_FILE:denseLiggghts>)
+set_tests_properties(liggghts.mpi.serialMatchesTwoRanks PROPERTIES LABELS "liggghts;mpi" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "PASS" RUN_SERIAL TRUE)
