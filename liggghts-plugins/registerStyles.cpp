@@ -1,5 +1,6 @@
 #include "registerStyles.h"
 
+#include "styles/fix_drag_dense.h"
 #include "styles/fix_wall_pseudo2d.h"
 #include "styles/pair_gran_spring_dashpot.h"
 #include "support/FixMapAccess.h"
@@ -25,6 +26,7 @@ void registerStyles(LAMMPS_NS::LAMMPS* lmp) {
     (*lmp->force->pair_map)[pairSpringDashpot] = &createPair<LAMMPS_NS::PairGranSpringDashpot>;
     auto& fixes = fixStyleMap(lmp);
     fixes[fixWallPseudo2d] = &createFix<LAMMPS_NS::FixWallPseudo2d>;
+    fixes[fixDragDense] = &createFix<LAMMPS_NS::FixDragDense>;
 }
 
 }  // namespace denseBed::liggghts

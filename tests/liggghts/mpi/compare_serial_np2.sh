@@ -3,7 +3,7 @@
 #  - bitwise (max |dx| <= 1e-15 m) after 2000 steps: the decomposition changes no arithmetic until the
 #    first contact that straddles the processor boundary sums its forces in another order;
 #  - to 1e-10 m after 4000 steps: that first 1-ulp difference (~1e-17 m, near step 3000) grows ~40x per
-#    1000 steps, the round-off bound of a chaotic granular flow (docs/liggghts-styles.md);
+#    1000 steps, the round-off bound of a chaotic granular flow (docs/liggghts/README.md);
 #  - after 10,000 steps individual particles may differ by a diameter, so only what a user measures is
 #    compared: the particle count (identical) and the mean height (to 1e-3 relative).
 set -euo pipefail

@@ -1,0 +1,244 @@
+#include "styles/fix_drag_dense.h"
+
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <sstream>
+#include <string>
+
+#include "denseBed/closures/core/Constants.h"
+#include "support/ArgReader.h"
+
+#include "atom.h"
+#include "error.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+namespace drag = denseBed::closures::drag;
+namespace cfd = denseBed::cfdDem;
+
+namespace LAMMPS_NS {
+
+namespace {
+std::string labelOf(const char* id) { return std::string("Fix drag/dense (id ") + id + ")"; }
+
+// Round-off of a CFD-to-particle mapping may give eps_g slightly above 1; more than this is an error.
+constexpr double voidFractionTolerance = 1e-6;
+}  // namespace
+
+FixDragDense::FixDragDense(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+    const std::string label = labelOf(id);
+    denseBed::liggghts::ArgReader args(error, label, narg, arg, 3);
+    std::string model;
+    bool haveModel = false;
+    while (args.more()) {
+        const std::string key = args.keyword();
+        if (key == "model") {
+            model = args.anyWord(key);
+            haveModel = true;
+        } else if (key == "gasVelocity") {
+            double u[3];
+            for (double& c : u) c = args.number(key, -1e300, 1e300, "(-inf, inf) [m/s]");
+            uniform_.setVelocity(u[0], u[1], u[2]);
+        } else if (key == "voidFraction") {
+            uniform_.setVoidFraction(args.number(key, 0.0, 1.0, "(0, 1]", true));
+        } else if (key == "pressureGradient") {
+            double g[3];
+            for (double& c : g) c = args.number(key, -1e300, 1e300, "(-inf, inf) [Pa/m]");
+            uniform_.setPressureGradient(g[0], g[1], g[2]);
+        } else if (key == "gasDensity") {
+            uniform_.setGasDensity(args.number(key, 0.0, 1e300, "(0, inf) [kg/m^3]", true));
+        } else if (key == "gasViscosity") {
+            uniform_.setGasViscosity(args.number(key, 0.0, 1e300, "(0, inf) [Pa s]", true));
+        } else if (key == "sauterDiameter") {
+            uniform_.setSauterDiameter(args.number(key, 0.0, 1e300, "[0, inf) [m] (0 = own diameter)"));
+        } else if (key == "integration") {
+            integration_ = args.word(key, "exponential|explicit") == "explicit" ? Integration::explicit_
+                                                                               : Integration::exponential;
+        } else {
+            args.unknownKeyword(key,
+                                "model, gasVelocity, voidFraction, pressureGradient, gasDensity, gasViscosity, "
+                                "sauterDiameter, integration");
+        }
+    }
+    if (!haveModel) args.fail("missing keyword 'model' (drag law, one of " + drag::dragLawNames() + ")");
+    try {
+        law_ = drag::findDragLaw(model);  // selected once, here
+    } catch (const std::exception&) {
+        args.fail("keyword 'model' expects one of " + drag::dragLawNames() + ", got '" + model + "'");
+    }
+
+    vector_flag = 1;
+    size_vector = 3;
+    global_freq = 1;
+    extvector = 1;
+    peratom_flag = 1;
+    size_peratom_cols = 3;
+    peratom_freq = 1;
+
+    grow_arrays(atom->nmax);
+    atom->add_callback(0);
+}
+
+FixDragDense::~FixDragDense() {
+    atom->delete_callback(id, 0);
+    memory->destroy(dragForce_);
+    memory->destroy(dragCoefficient_);
+}
+
+int FixDragDense::setmask() { return FixConst::POST_FORCE; }
+
+void FixDragDense::setGasFieldProvider(cfd::GasFieldProvider* provider) {
+    provider_ = provider ? provider : &uniform_;
+}
+
+void FixDragDense::init() {
+    const std::string label = labelOf(id);
+    if (!atom->radius_flag || !atom->rmass_flag)
+        error->all(FLERR, (label + ": requires per-particle radius and mass (atom_style granular or sphere)").c_str());
+    if (std::strstr(update->integrate_style, "respa"))
+        error->all(FLERR, (label + ": run_style respa is not supported").c_str());
+    if (integration_ != Integration::exponential) return;
+    // The exact exponential update reads the force the other fixes put in atom->f before it: any force
+    // added after it would not take part in the relaxation.
+    const int me = modify->find_fix(id);
+    for (int j = me + 1; j < modify->nfix; ++j) {
+        if (!(modify->fmask[j] & FixConst::POST_FORCE)) continue;
+        const std::string text = label + ": 'integration exponential' needs drag/dense to be the last fix with "
+                                 "post_force, but fix '" + modify->fix[j]->id + "' (" + modify->fix[j]->style +
+                                 ") comes after it; define that fix before this one, or use "
+                                 "'integration explicit'";
+        error->all(FLERR, text.c_str());
+    }
+}
+
+// A run starts from full-step velocities v_n and the first half kick of velocity Verlet lasts dt/2.
+void FixDragDense::setup(int /*vflag*/) { applyDrag(0.5 * update->dt); }
+
+// Between the half kicks: v is v_{n+1/2} and the next kick pair moves it to v_{n+3/2} over dt.
+void FixDragDense::post_force(int /*vflag*/) { applyDrag(update->dt); }
+
+void FixDragDense::applyDrag(double h) {
+    if (atom->nmax > capacity_) grow_arrays(atom->nmax);
+    const int nlocal = atom->nlocal;
+    double** x = atom->x;
+    double** v = atom->v;
+    double** f = atom->f;
+    const double* radius = atom->radius;
+    const double* rmass = atom->rmass;
+    const int* mask = atom->mask;
+    const int* tag = atom->tag;
+    const bool exponential = integration_ == Integration::exponential;
+
+    cfd::ParticleView particles;
+    particles.count = static_cast<std::size_t>(nlocal);
+    particles.position = x;
+    particles.radius = radius;
+    particles.tag = tag;
+    particles.type = atom->type;
+    particles.step = static_cast<long>(update->ntimestep);
+    particles.time = update->get_cur_time();
+
+    localTotal_[0] = localTotal_[1] = localTotal_[2] = 0.0;
+    ++evaluations_;
+    int i = 0;
+    try {
+        const cfd::GasFieldView gas = provider_->fields(particles);
+        if (nlocal > 0 && !(gas.velocity.known() && gas.voidFraction.known() && gas.pressureGradient.known() &&
+                            gas.gasDensity.known() && gas.gasViscosity.known()))
+            throw denseBed::ClosureError("gas field provider '" + provider_->describe() +
+                                         "' leaves a required field (velocity, voidFraction, pressureGradient, "
+                                         "gasDensity, gasViscosity) unset");
+        for (i = 0; i < nlocal; ++i) {
+            double* drag = dragForce_[i];
+            if (!(mask[i] & groupbit)) {
+                drag[0] = drag[1] = drag[2] = 0.0;
+                dragCoefficient_[i] = 0.0;
+                continue;
+            }
+            const double* u = gas.velocity[i];
+            const double* gradP = gas.pressureGradient[i];
+            double eps = gas.voidFraction[i];
+            if (eps > 1.0 && eps <= 1.0 + voidFractionTolerance) eps = 1.0;
+            cfd::checkGasValues("gas field", eps, gas.gasDensity[i], gas.gasViscosity[i]);
+
+            const double d = 2.0 * radius[i];
+            const double phi = 1.0 - eps;
+            double epsI = gas.speciesSolidsFraction.known() ? gas.speciesSolidsFraction[i] : phi;
+            epsI = epsI < 0.0 ? 0.0 : (epsI > phi ? phi : epsI);
+            const double dS = gas.sauterDiameter.known() && gas.sauterDiameter[i] > 0.0 ? gas.sauterDiameter[i] : d;
+            const double w[3] = {u[0] - v[i][0], u[1] - v[i][1], u[2] - v[i][2]};  // u_g - v
+            const double slip = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+            const auto state =
+                drag::DragState::polydisperse(phi, epsI, slip, d, dS, gas.gasDensity[i], gas.gasViscosity[i]);
+            const double K = drag::particleDragCoefficient(state, law_.evaluate(state).F);
+            const double volume = denseBed::closures::sphereVolume(d);
+            const double pressure[3] = {-volume * gradP[0], -volume * gradP[1], -volume * gradP[2]};
+
+            if (exponential) {
+                // Total force m (v_inf - v)(1 - e^{-K h/m})/h with v_inf = u_g + F_o/K, F_o = f + pressure:
+                // drag = r K (u_g - v) - (1 - r) F_o with r = (1 - e^{-x})/x, x = K h/m.
+                const double xK = K * h / rmass[i];
+                const double r = xK > 0.0 ? -std::expm1(-xK) / xK : 1.0;
+                for (int c = 0; c < 3; ++c) drag[c] = r * K * w[c] - (1.0 - r) * (f[i][c] + pressure[c]);
+            } else {
+                for (int c = 0; c < 3; ++c) drag[c] = K * w[c];
+            }
+            if (!(std::isfinite(drag[0]) && std::isfinite(drag[1]) && std::isfinite(drag[2])))
+                throw denseBed::ClosureError("drag force is not finite (velocity or force of the particle not finite)");
+            for (int c = 0; c < 3; ++c) {
+                f[i][c] += drag[c] + pressure[c];
+                localTotal_[c] += drag[c];
+            }
+            dragCoefficient_[i] = K;
+        }
+    } catch (const std::exception& e) {
+        std::ostringstream msg;
+        msg << labelOf(id) << ": model " << law_.name << ", gas field '" << provider_->describe() << "'";
+        if (i < nlocal) msg << ", particle " << tag[i];
+        msg << ": " << e.what();
+        error->one(FLERR, msg.str().c_str());
+    }
+}
+
+double FixDragDense::compute_vector(int n) {
+    if (reducedAt_ != evaluations_) {
+        MPI_Allreduce(localTotal_, globalTotal_, 3, MPI_DOUBLE, MPI_SUM, world);
+        reducedAt_ = evaluations_;
+    }
+    return globalTotal_[n];
+}
+
+void* FixDragDense::extract(const char* name, int& dim) {
+    if (std::strcmp(name, "dragForce") == 0) {
+        dim = 2;  // per-atom [nlocal][3]
+        return dragForce_;
+    }
+    if (std::strcmp(name, "dragCoefficient") == 0) {
+        dim = 1;  // per-atom [nlocal]
+        return dragCoefficient_;
+    }
+    return nullptr;
+}
+
+void FixDragDense::grow_arrays(int nmax) {
+    if (nmax <= capacity_) return;
+    memory->grow(dragForce_, nmax, 3, "drag/dense:dragForce");
+    memory->grow(dragCoefficient_, nmax, "drag/dense:dragCoefficient");
+    for (int i = capacity_; i < nmax; ++i) {
+        dragForce_[i][0] = dragForce_[i][1] = dragForce_[i][2] = 0.0;
+        dragCoefficient_[i] = 0.0;
+    }
+    capacity_ = nmax;
+    array_atom = dragForce_;
+}
+
+void FixDragDense::copy_arrays(int i, int j, int /*delflag*/) {
+    for (int c = 0; c < 3; ++c) dragForce_[j][c] = dragForce_[i][c];
+    dragCoefficient_[j] = dragCoefficient_[i];
+}
+
+double FixDragDense::memory_usage() { return 4.0 * sizeof(double) * capacity_; }
+
+}  // namespace LAMMPS_NS
