@@ -15,3 +15,9 @@ add_subdirectory(cli)
 
 # LIGGGHTS styles.
 add_subdirectory(liggghts)
+
+# The OpenFOAM-free coupling core.
+file(GLOB_RECURSE cfddem_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cfdDem/*Test.cpp)
+add_executable(cfdDemTests ${cfddem_tests})
+target_link_libraries(cfdDemTests PRIVATE denseBed::cfdDem GTest::gmock GTest::gtest_main)
+gtest_discover_tests(cfdDemTests PROPERTIES LABELS cfdDem DISCOVERY_TIMEOUT 60)
