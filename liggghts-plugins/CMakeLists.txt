@@ -7,7 +7,8 @@ find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts REQUIRED)
 file(GLOB plugin_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/registerStyles.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/styles/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/coupling/*.cpp)
 add_library(denseLiggghtsStyles SHARED ${plugin_sources})
 add_library(denseBed::liggghtsStyles ALIAS denseLiggghtsStyles)
 target_include_directories(denseLiggghtsStyles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

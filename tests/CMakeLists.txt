@@ -21,3 +21,8 @@ file(GLOB_RECURSE cfddem_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cfd
 add_executable(cfdDemTests ${cfddem_tests})
 target_link_libraries(cfdDemTests PRIVATE denseBed::cfdDem GTest::gmock GTest::gtest_main)
 gtest_discover_tests(cfdDemTests PROPERTIES LABELS cfdDem DISCOVERY_TIMEOUT 60)
+add_subdirectory(analysis)
+add_subdirectory(foamModels)
+
+# denseDemFoam cases.
+add_subdirectory(denseDemFoam)

@@ -18,6 +18,7 @@ const char* usage =
     "  contact        spring-dashpot parameters of Table 2.1: damping, k_t, contact times, DEM step\n"
     "  drag           dimensionless drag F and exchange coefficient beta of every drag law\n"
     "  bubble-model   approximate bubble-formation models (Cases 1-3), detachment time and diameter\n"
+    "  analyse        analysis toolkit: heights, segregation, temperature, bubbles, spectrum, dia, render\n"
     "\n"
     "Every command takes --help, prints a table for people by default, and CSV with --csv.\n";
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
         if (command == "contact") return contactCommand(argc - 2, argv + 2);
         if (command == "drag") return dragCommand(argc - 2, argv + 2);
         if (command == "bubble-model") return bubbleModelCommand(argc - 2, argv + 2);
+        if (command == "analyse") return analyseCommand(argc - 2, argv + 2);
         std::cerr << "denseBed: unknown command '" << command
                   << "' (valid: umf, contact, drag, bubble-model)\n";
         return 2;

@@ -9,6 +9,8 @@ packages=(
   libopenmpi-dev openmpi-bin mpi-default-dev
   # numerics, I/O, tests, benchmarks, build
   libeigen3-dev libhdf5-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # image I/O of the analysis toolkit's DIA (libpng + libjpeg; libopencv-dev would pull ~170 packages)
+  libpng-dev libjpeg-dev
   cmake g++ make dpkg-dev ca-certificates
 )
 

@@ -5,4 +5,5 @@ int umfCommand(int argc, char** argv);
 int contactCommand(int argc, char** argv);
 int dragCommand(int argc, char** argv);
 int bubbleModelCommand(int argc, char** argv);
+int analyseCommand(int argc, char** argv);  // tools/analysis (docs/analysis.md)
 }  // namespace denseBed::cli

@@ -1,0 +1,96 @@
+/*---------------------------------------------------------------------------*\
+Application
+    denseDemFoam
+
+Description
+    CFD-DEM solver for dense gas-fluidized beds (Olaofe 2013, models.md §2):
+    volume-averaged gas continuity and momentum in the "model A" form
+    (-eps grad p on the gas, -V_p grad p on each particle), laminar,
+    constant gas density, PIMPLE; LIGGGHTS runs in the same process with
+    denseBed's styles and sub-cycles the DEM each flow step. The drag law,
+    void-fraction kernel and LIGGGHTS script are selected by name in
+    constant/couplingProperties. Serial for now.
+
+\*---------------------------------------------------------------------------*/
+
+#include <mpi.h>
+
+#include <chrono>
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "cfdDemCoupling.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "CFD-DEM solver for dense gas-fluidized beds, coupled in-process with LIGGGHTS"
+    );
+
+    // Serial OpenFOAM does not start MPI, which LIGGGHTS needs (platform.md §3).
+    bool parallelArg = false;
+    for (int i = 1; i < argc; ++i)
+    {
+        parallelArg = parallelArg || std::string(argv[i]) == "-parallel";
+    }
+    if (!parallelArg)
+    {
+        MPI_Init(&argc, &argv);
+    }
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "denseDemFoam runs serial for now (MPI decomposition is the next step)"
+            << exit(FatalError);
+    }
+
+    #include "readGravitationalAcceleration.H"
+    #include "createFields.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        ++runTime;
+        Info<< "Time = " << runTime.timeName() << nl;
+
+        // DEM: the gas at the particles (frozen over the sub-cycle), then the sub-cycle.
+        const volVectorField gradP(fvc::grad(p));
+        coupling.setGasAtParticles(U, alpha, gradP);
+        coupling.evolveDem();
+
+        // Particles -> cells: void fraction, Ksl, Us at the new particle state.
+        alpha.storeOldTime();
+        coupling.mapParticles(alpha, Ksl, Us);
+        alphaf = fvc::interpolate(alpha);
+        alphaPhi = alphaf*phi;
+
+        const auto gasStart = std::chrono::steady_clock::now();
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+        coupling.report
+        (
+            alpha,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - gasStart).count()
+        );
+
+        runTime.write();
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+    return 0;
+}

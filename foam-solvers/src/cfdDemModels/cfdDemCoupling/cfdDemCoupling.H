@@ -1,0 +1,111 @@
+/*---------------------------------------------------------------------------*\
+    denseBed: the OpenFOAM side of the in-process CFD-DEM coupling.
+
+Description
+    Owns the LIGGGHTS instance (through denseBed::liggghts::DemBridge), the
+    void-fraction kernel and the particle <-> cell map, all selected by name
+    in constant/couplingProperties:
+
+        liggghtsScript      "constant/liggghts/in.liggghts";  // relative to the case
+        dragModel           ErgunWenYu;    // closures::drag::AllDragLaws
+        voidFractionKernel  divided;       // centre | divided | diffused
+        kernelBandwidth     1;             // sigma/d of "diffused"
+        gasDensity          1.2;           // [kg/m3]
+        gasViscosity        1.8e-5;        // [Pa s]
+        minVoidFraction     0.3;           // below it solids are moved to neighbours
+
+    The DEM sub-cycles deltaT/demTimestep steps per flow step (one source of
+    truth: denseBed::cfdDem::CouplingClock; an error names both values if the
+    ratio is not an integer).
+
+\*---------------------------------------------------------------------------*/
+#ifndef cfdDemCoupling_H
+#define cfdDemCoupling_H
+
+#include <memory>
+#include <vector>
+
+#include "denseBed/cfdDem/CouplingClock.h"
+#include "denseBed/cfdDem/ParticleCellMap.h"
+
+#include "fvCFD.H"
+#include "meshSearch.H"
+
+namespace denseBed { namespace liggghts { class DemBridge; } }
+
+namespace Foam
+{
+
+// The gas mesh as the OpenFOAM-free coupling core sees it. Cell search: O(1) arithmetic when the mesh is
+// a uniform Cartesian grid (the block meshes of pseudo-2D beds, detected from the cell centres),
+// otherwise OpenFOAM's walking search from the previous cell.
+class foamMeshView : public denseBed::cfdDem::CellLocator
+{
+    const fvMesh& mesh_;
+    meshSearch search_;
+    bool cartesian_ = false;
+    double lo_[3], h_[3];
+    int n_[3];
+    std::vector<int> cartesianToCell_;
+    std::vector<double> centres_, volumes_;
+    std::vector<int> offsets_, neighbours_;
+    denseBed::cfdDem::MeshView view_;
+
+public:
+    explicit foamMeshView(const fvMesh& mesh);
+    const denseBed::cfdDem::MeshView& view() const { return view_; }
+    int findCell(const double point[3], int hint) const override;
+    bool cartesian() const { return cartesian_; }
+};
+
+
+class cfdDemCoupling
+{
+    const fvMesh& mesh_;
+    IOdictionary dict_;
+    scalar gasDensity_;
+    scalar gasViscosity_;
+    scalar minVoidFraction_;
+    foamMeshView meshView_;
+    std::unique_ptr<denseBed::cfdDem::VoidFractionKernel> kernel_;
+    std::unique_ptr<denseBed::liggghts::DemBridge> dem_;
+    std::unique_ptr<denseBed::cfdDem::CouplingClock> clock_;
+    std::unique_ptr<denseBed::cfdDem::ParticleCellMap> map_;
+    std::vector<double> cellSum_, perParticle_;
+
+    // Statistics of the last flow step, for the log.
+    denseBed::cfdDem::LimiterReport limiter_;
+    scalar demSeconds_ = 0, mapSeconds_ = 0, gasSeconds_ = 0;  // summed over the run
+
+    void updateMap();
+
+public:
+    cfdDemCoupling(const fvMesh& mesh, const Time& runTime);
+    ~cfdDemCoupling();
+
+    scalar gasDensity() const { return gasDensity_; }
+    scalar gasViscosity() const { return gasViscosity_; }
+    label demStepsPerFlowStep() const { return clock_->demStepsPerFlowStep(); }
+    label particleCount() const;
+
+    //- Particles -> cells: void fraction, implicit drag coefficient Ksl = sum w K / V
+    //  [kg/m3/s] and the K-weighted particle velocity Us.
+    void mapParticles(volScalarField& alpha, volScalarField& Ksl, volVectorField& Us);
+
+    //- Cells -> particles (same weights): u_g, eps_g and grad p for the drag fix.
+    void setGasAtParticles(const volVectorField& U, const volScalarField& alpha, const volVectorField& gradP);
+
+    //- Advances the DEM one flow step.
+    void evolveDem();
+
+    //- Total volume of the particles [m3] (for the conservation check).
+    scalar particleVolume() const;
+
+    //- One log line: DEM steps, particles, limiter events and the time split of the run so far
+    //  (gasSeconds: the gas solve of this flow step, added to the sum).
+    void report(const volScalarField& alpha, scalar gasSeconds);
+};
+
+} // End namespace Foam
+
+#endif

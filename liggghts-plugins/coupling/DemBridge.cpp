@@ -1,0 +1,62 @@
+#include "coupling/DemBridge.h"
+
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "registerStyles.h"
+#include "styles/fix_drag_dense.h"
+
+#include "atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+
+namespace denseBed::liggghts {
+
+DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string& log, bool screen) {
+    std::FILE* probe = std::fopen(script.c_str(), "r");
+    if (!probe) throw std::runtime_error("DEM: cannot open the LIGGGHTS input script '" + script + "'");
+    std::fclose(probe);
+    std::vector<std::string> args = {"denseDemFoam", "-log", log};
+    if (!screen) args.insert(args.end(), {"-screen", "none"});
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), comm);
+    registerStyles(lmp_);
+    lmp_->input->file(script.c_str());
+}
+
+DemBridge::~DemBridge() { delete lmp_; }
+
+void DemBridge::command(const std::string& line) { lmp_->input->one(line.c_str()); }
+
+double DemBridge::timestep() const { return lmp_->update->dt; }
+
+void DemBridge::addDrag(const DragSettings& s) {
+    char line[512];
+    std::snprintf(line, sizeof line, "fix denseBedDrag all drag/dense model %s gasDensity %.17g gasViscosity %.17g",
+                  s.law.c_str(), s.gasDensity, s.gasViscosity);
+    command(line);
+    const int index = lmp_->modify->find_fix("denseBedDrag");
+    drag_ = static_cast<LAMMPS_NS::FixDragDense*>(lmp_->modify->fix[index]);
+    drag_->setGasFieldProvider(&gasField_);
+}
+
+void DemBridge::evolve(int steps) {
+    char line[64];
+    std::snprintf(line, sizeof line, setupDone_ ? "run %d pre no post no" : "run %d post no", steps);
+    command(line);
+    setupDone_ = true;
+}
+
+std::size_t DemBridge::localCount() const { return static_cast<std::size_t>(lmp_->atom->nlocal); }
+long DemBridge::globalCount() const { return static_cast<long>(lmp_->atom->natoms); }
+const double* DemBridge::positions() const { return lmp_->atom->nlocal ? lmp_->atom->x[0] : nullptr; }
+const double* DemBridge::velocities() const { return lmp_->atom->nlocal ? lmp_->atom->v[0] : nullptr; }
+const double* DemBridge::radii() const { return lmp_->atom->radius; }
+const double* DemBridge::dragCoefficients() const { return drag_->dragCoefficient(); }
+const double* DemBridge::dragForces() const { return lmp_->atom->nlocal ? drag_->dragForce()[0] : nullptr; }
+
+}  // namespace denseBed::liggghts

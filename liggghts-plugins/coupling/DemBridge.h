@@ -1,0 +1,64 @@
+#pragma once
+// The DEM side of the in-process CFD-DEM coupling: one LIGGGHTS instance with denseBed's styles, the
+// user's input script, and the drag fix the coupling feeds. Plain C++ (no LIGGGHTS or OpenFOAM header),
+// so the OpenFOAM solver and the LIGGGHTS internals stay in separate translation units.
+#include <mpi.h>
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "denseBed/cfdDem/GasFieldProvider.h"
+
+namespace LAMMPS_NS {
+class LAMMPS;
+class FixDragDense;
+}  // namespace LAMMPS_NS
+
+namespace denseBed::liggghts {
+
+struct DragSettings {
+    std::string law = "ErgunWenYu";  // a name of closures::drag::AllDragLaws
+    double gasDensity = 1.2;         // [kg/m^3], used where the gas field has none per particle
+    double gasViscosity = 1.8e-5;    // [Pa s]
+};
+
+class DemBridge {
+public:
+    // Creates the instance on `comm`, registers the styles and runs `script` (from its own directory, as
+    // `denseLiggghts -in script` would). log: LIGGGHTS log file, or "none".
+    DemBridge(MPI_Comm comm, const std::string& script, const std::string& log, bool screen);
+    ~DemBridge();
+    DemBridge(const DemBridge&) = delete;
+    DemBridge& operator=(const DemBridge&) = delete;
+
+    void command(const std::string& line);
+    double timestep() const;  // the DEM step of the script [s]
+
+    // Appends `fix denseBedDrag all drag/dense model <law> ...` (after the script: the last post_force
+    // fix, as the exact drag update requires) and points it at gasField().
+    void addDrag(const DragSettings& settings);
+
+    // Advances the DEM `steps` steps with the gas field frozen.
+    void evolve(int steps);
+
+    // Local particles (this rank), valid until the next evolve().
+    std::size_t localCount() const;
+    long globalCount() const;
+    const double* positions() const;   // [n][3] [m]
+    const double* velocities() const;  // [n][3] [m/s]
+    const double* radii() const;       // [n] [m]
+    const double* dragCoefficients() const;  // K_a [kg/s] of the last DEM step
+    const double* dragForces() const;        // [n][3] drag of the last DEM step (without -V grad p) [N]
+
+    // What the drag fix reads; the coupling fills it (resize(localCount()) first).
+    cfdDem::PerParticleGasField& gasField() { return gasField_; }
+
+private:
+    LAMMPS_NS::LAMMPS* lmp_ = nullptr;
+    LAMMPS_NS::FixDragDense* drag_ = nullptr;
+    cfdDem::PerParticleGasField gasField_;
+    bool setupDone_ = false;
+};
+
+}  // namespace denseBed::liggghts

@@ -1,0 +1,11 @@
+# denseDemFoam cases (issue "CFD-DEM" tests 1 and 2): run as a user would, results checked by the scripts.
+if(NOT DENSEBED_HAVE_OPENFOAM)
+  return()
+endif()
+add_test(NAME denseDemFoam.singleParticleSettling
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_settling.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+add_test(NAME denseDemFoam.packedBedErgun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_packed_bed.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 0.2 0.5 1.0)
+set_tests_properties(denseDemFoam.singleParticleSettling denseDemFoam.packedBedErgun PROPERTIES
+                     LABELS "foam;cfdDem;solver" PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL"
+                     TIMEOUT 300)

@@ -1,0 +1,25 @@
+#pragma once
+// Amplitude spectrum of a uniformly sampled signal (models.md §6.6: the n-point FFT of the
+// pressure-drop or bed-averaged granular-temperature series) and its dominant frequency.
+// The FFT is Eigen's (unsupported/Eigen/FFT, kissfft backend: any n, not only powers of two).
+#include <cstddef>
+#include <vector>
+
+namespace denseBed::analysis::quantities {
+
+struct Spectrum {
+    std::vector<double> frequency;   // k / (n dt), k = 0 .. n/2 [Hz]
+    std::vector<double> amplitude;   // one-sided amplitude of the mean-removed signal (a sine of
+                                     // amplitude A on a bin gives A)
+    double dominantFrequency = 0.0;  // the bin of largest amplitude, k >= 1 [Hz]
+    double refinedFrequency = 0.0;   // parabolic interpolation of the peak over its neighbours [Hz]
+    double dominantAmplitude = 0.0;
+};
+
+// n >= 4 samples at interval dt > 0; throws AnalysisError otherwise.
+Spectrum amplitudeSpectrum(const std::vector<double>& signal, double dt);
+
+// Sampling interval of a time column, checking that it is uniform (relative tolerance) and increasing.
+double uniformInterval(const std::vector<double>& times, double tolerance = 1e-6);
+
+}  // namespace denseBed::analysis::quantities
