@@ -170,3 +170,20 @@ TEST(LiggghtsDumpCorrupt, MissingFile) {
         EXPECT_THAT(e.what(), HasSubstr("does-not-exist.dump: cannot open"));
     }
 }
+
+TEST(LiggghtsDumpCorrupt, EveryTruncationIsACleanErrorOrAShorterRead) {
+    const std::string full = twoSnapshots;
+    for (std::size_t n = 0; n < full.size(); ++n) {
+        const std::string path = test::writeFile("dumps/cut.dump", full.substr(0, n));
+        try {
+            LiggghtsDumpReader r(path);
+            ParticleSnapshot s;
+            while (r.next(s)) {
+            }
+        } catch (const AnalysisError&) {
+            // expected for most cuts
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << "cut at byte " << n << ": " << e.what();
+        }
+    }
+}

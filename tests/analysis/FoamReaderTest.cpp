@@ -165,3 +165,21 @@ TEST(FoamMeshCorrupt, FaceUsesAMissingPoint) {
         EXPECT_THAT(e.what(), HasSubstr("faces: face 0 uses point 999"));
     }
 }
+
+TEST(FoamFieldCorrupt, EveryTruncationIsACleanError) {
+    for (bool binary : {false, true}) {
+        const std::string full = test::scalarFieldText({0.4, 0.5, 0.6, 0.7}, binary);
+        // Up to the ';' closing internalField (")\n;\n\nboundaryField"); boundaryField is not read.
+        const std::size_t end = full.find("boundaryField") - 2;
+        for (std::size_t n = 0; n < end; ++n) {
+            const std::string path = test::writeFile("foam/cut", full.substr(0, n));
+            try {
+                readFoamScalarField(path);
+                ADD_FAILURE() << "no error for a cut at byte " << n << (binary ? " (binary)" : " (ascii)");
+            } catch (const AnalysisError&) {
+            } catch (const std::exception& e) {
+                ADD_FAILURE() << "cut at byte " << n << ": " << e.what();
+            }
+        }
+    }
+}

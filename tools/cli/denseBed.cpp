@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
         if (command == "bubble-model") return bubbleModelCommand(argc - 2, argv + 2);
         if (command == "analyse") return analyseCommand(argc - 2, argv + 2);
         std::cerr << "denseBed: unknown command '" << command
-                  << "' (valid: umf, contact, drag, bubble-model)\n";
+                  << "' (valid: umf, contact, drag, bubble-model, analyse)\n";
         return 2;
     } catch (const UsageError& e) {
         std::cerr << e.what() << '\n';

@@ -219,6 +219,13 @@ void Foam::cfdDemCoupling::mapParticles
 
     // Solid volume -> void fraction, with overfull cells emptied into their neighbours.
     map_->solidVolume(particles, cellSum_.data());
+    scalar mapped = 0;
+    for (label celli = 0; celli < nCells; ++celli)
+    {
+        mapped += cellSum_[celli];
+    }
+    const scalar inParticles = particleVolume();
+    volumeError_ = inParticles > 0 ? mag(returnReduce(mapped, sumOp<scalar>())/inParticles - 1) : 0;
     limiter_ = denseBed::cfdDem::limitSolidsFraction
     (
         meshView_.view(), 1.0 - minVoidFraction_, cellSum_.data()
@@ -333,7 +340,8 @@ void Foam::cfdDemCoupling::report(const volScalarField& alpha, scalar gasSeconds
     Info<< "DEM: " << clock_->demStepsPerFlowStep() << " steps, "
         << dem_->globalCount() << " particles; void fraction "
         << gMin(alpha.primitiveField()) << " .. " << gMax(alpha.primitiveField())
-        << ", limiter " << limiter_.overfullCells << " cells; time DEM "
+        << ", limiter " << limiter_.overfullCells << " cells, mapped/particle volume - 1 = "
+        << volumeError_ << "; time DEM "
         << 100*demSeconds_/max(total, SMALL) << "%, mapping "
         << 100*mapSeconds_/max(total, SMALL) << "%, gas "
         << 100*gasSeconds_/max(total, SMALL) << "%" << endl;

@@ -75,6 +75,7 @@ class cfdDemCoupling
 
     // Statistics of the last flow step, for the log.
     denseBed::cfdDem::LimiterReport limiter_;
+    scalar volumeError_ = 0;  // |mapped solid volume / particle volume - 1|
     scalar demSeconds_ = 0, mapSeconds_ = 0, gasSeconds_ = 0;  // summed over the run
 
     void updateMap();
