@@ -1,6 +1,7 @@
 #include "coupling/DemBridge.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
@@ -15,7 +16,35 @@
 
 namespace denseBed::liggghts {
 
+namespace {
+// LIGGGHTS' Error::all writes to its log and calls exit(1). With the screen off, a user would see the
+// coupled solver stop without a word: while LIGGGHTS runs, an exit handler repeats its error line.
+std::string activeLog;
+bool insideLiggghts = false;
+
+void reportLiggghtsExit() {
+    if (!insideLiggghts) return;
+    std::string last;
+    if (std::FILE* f = std::fopen(activeLog.c_str(), "r")) {
+        char line[4096];
+        while (std::fgets(line, sizeof line, f))
+            if (std::string(line).rfind("ERROR", 0) == 0) last = line;
+        std::fclose(f);
+    }
+    std::fprintf(stderr, "\nLIGGGHTS stopped the run: %s(full LIGGGHTS log: %s)\n",
+                 last.empty() ? "no ERROR line in its log " : last.c_str(), activeLog.c_str());
+}
+
+struct InsideLiggghts {
+    InsideLiggghts() { insideLiggghts = true; }
+    ~InsideLiggghts() { insideLiggghts = false; }
+};
+}  // namespace
+
 DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string& log, bool screen) {
+    static const bool handlerRegistered = (std::atexit(reportLiggghtsExit) == 0);
+    (void)handlerRegistered;
+    activeLog = log;
     std::FILE* probe = std::fopen(script.c_str(), "r");
     if (!probe) throw std::runtime_error("DEM: cannot open the LIGGGHTS input script '" + script + "'");
     std::fclose(probe);
@@ -23,6 +52,7 @@ DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string
     if (!screen) args.insert(args.end(), {"-screen", "none"});
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
+    InsideLiggghts guard;
     lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), comm);
     registerStyles(lmp_);
     lmp_->input->file(script.c_str());
@@ -30,7 +60,10 @@ DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string
 
 DemBridge::~DemBridge() { delete lmp_; }
 
-void DemBridge::command(const std::string& line) { lmp_->input->one(line.c_str()); }
+void DemBridge::command(const std::string& line) {
+    InsideLiggghts guard;
+    lmp_->input->one(line.c_str());
+}
 
 double DemBridge::timestep() const { return lmp_->update->dt; }
 

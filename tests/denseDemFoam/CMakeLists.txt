@@ -9,3 +9,9 @@ add_test(NAME denseDemFoam.packedBedErgun
 set_tests_properties(denseDemFoam.singleParticleSettling denseDemFoam.packedBedErgun PROPERTIES
                      LABELS "foam;cfdDem;solver" PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL"
                      TIMEOUT 300)
+add_test(NAME denseDemFoam.badInputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_inputs.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(denseDemFoam.badInputs PROPERTIES LABELS "foam;cfdDem;badInput"
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600)
+add_test(NAME denseDemFoam.umfRamp COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_umf_ramp.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(denseDemFoam.umfRamp PROPERTIES LABELS "foam;cfdDem;solver;long"
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 900)

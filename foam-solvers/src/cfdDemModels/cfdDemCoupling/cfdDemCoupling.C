@@ -5,6 +5,7 @@
 
 #include "coupling/DemBridge.h"
 #include "denseBed/closures/core/Constants.h"
+#include "denseBed/closures/drag/DragLaws.h"
 
 namespace
 {
@@ -115,6 +116,36 @@ int Foam::foamMeshView::findCell(const double p[3], int hint) const
 
 // * * * * * * * * * * * * * * * * cfdDemCoupling * * * * * * * * * * * * * //
 
+namespace
+{
+// A scalar entry in (lo, hi], or a fatal IO error naming the key, the value and the range.
+Foam::scalar readInRange
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    Foam::scalar lo,
+    Foam::scalar hi,
+    const char* range,
+    const char* unit,
+    const Foam::scalar* fallback = nullptr
+)
+{
+    using namespace Foam;
+    scalar value = fallback ? *fallback : 0;
+    if (!fallback || dict.found(key))
+    {
+        value = dict.get<scalar>(key);
+    }
+    if (!(value > lo && value <= hi))
+    {
+        FatalIOErrorInFunction(dict)
+            << key << " = " << value << " is outside " << range << " " << unit
+            << exit(FatalIOError);
+    }
+    return value;
+}
+}
+
 Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
 :
     mesh_(mesh),
@@ -129,14 +160,16 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
             IOobject::NO_WRITE
         )
     ),
-    gasDensity_(dict_.getCheck<scalar>("gasDensity", scalarMinMax::ge(SMALL))),
-    gasViscosity_(dict_.getCheck<scalar>("gasViscosity", scalarMinMax::ge(SMALL))),
-    minVoidFraction_
-    (
-        dict_.getCheckOrDefault<scalar>("minVoidFraction", 0.3, scalarMinMax(0.05, 0.9))
-    ),
+    gasDensity_(readInRange(dict_, "gasDensity", 0, GREAT, "(0, inf)", "kg/m3")),
+    gasViscosity_(readInRange(dict_, "gasViscosity", 0, GREAT, "(0, inf)", "Pa s")),
+    minVoidFraction_(0.3),
     meshView_(mesh)
 {
+    const scalar defaultMinVoidFraction = 0.3;
+    minVoidFraction_ = readInRange
+    (
+        dict_, "minVoidFraction", 0.05, 0.9, "(0.05, 0.9]", "(gas volume fraction)", &defaultMinVoidFraction
+    );
     const word kernelName(dict_.getOrDefault<word>("voidFractionKernel", "divided"));
     const scalar bandwidth(dict_.getOrDefault<scalar>("kernelBandwidth", 1.0));
     try
@@ -145,12 +178,22 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
     }
     catch (const std::exception& e)
     {
-        FatalIOErrorInFunction(dict_) << e.what() << exit(FatalIOError);
+        FatalIOErrorInFunction(dict_)
+            << "voidFractionKernel: " << e.what() << exit(FatalIOError);
     }
 
     const fileName script(runTime.path()/dict_.get<fileName>("liggghtsScript"));
     denseBed::liggghts::DragSettings drag;
     drag.law = dict_.getOrDefault<word>("dragModel", "ErgunWenYu");
+    try
+    {
+        denseBed::closures::drag::findDragLaw(drag.law);
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "dragModel: " << e.what() << exit(FatalIOError);
+    }
     drag.gasDensity = gasDensity_;
     drag.gasViscosity = gasViscosity_;
     try
@@ -172,7 +215,8 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
     map_ = std::make_unique<denseBed::cfdDem::ParticleCellMap>(meshView_.view(), meshView_, *kernel_);
     cellSum_.resize(4*mesh.nCells());
 
-    Info<< "CFD-DEM coupling: LIGGGHTS script " << script << nl
+    Info<< "CFD-DEM coupling: LIGGGHTS script " << script
+        << " (LIGGGHTS log: " << (runTime.path()/"log.liggghts") << ")" << nl
         << "    drag " << drag.law << ", void-fraction kernel " << kernel_->name()
         << ", " << clock_->demStepsPerFlowStep() << " DEM steps of "
         << dem_->timestep() << " s per flow step, " << dem_->globalCount()

@@ -1,0 +1,149 @@
+// Fields of denseTfmFoam: solids fraction, phase velocities, gas pressure,
+// granular temperature (read); closures and fluxes (derived).
+
+denseTfm::tfmModels models(mesh);
+
+const dimensionedScalar rhoS("rhoS", dimDensity, models.rhoS());
+const dimensionedScalar rhoG("rhoG", dimDensity, models.rhoG());
+const dimensionedScalar muG("muG", dimDynamicViscosity, models.muG());
+const scalar alphaMax = models.maxPacking();
+const scalar residualAlpha = models.residualAlpha();
+
+Info<< "Reading field alpha.solids\n" << endl;
+volScalarField alpha1
+(
+    IOobject("alpha.solids", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+alpha1.oldTime();
+
+volScalarField alpha2
+(
+    IOobject("alpha.gas", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    1.0 - alpha1
+);
+
+Info<< "Reading field U.solids\n" << endl;
+volVectorField U1
+(
+    IOobject("U.solids", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field U.gas\n" << endl;
+volVectorField U2
+(
+    IOobject("U.gas", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field p\n" << endl;
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field Theta\n" << endl;
+volScalarField Theta
+(
+    IOobject("Theta", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+// Phase volumetric fluxes (of the phase velocity) and phase-volume fluxes.
+surfaceScalarField phi1
+(
+    IOobject("phi.solids", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::flux(U1)
+);
+surfaceScalarField phi2
+(
+    IOobject("phi.gas", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::flux(U2)
+);
+phi1.oldTime();
+phi2.oldTime();
+
+surfaceScalarField alphaPhi1
+(
+    IOobject("alphaPhi.solids", runTime.timeName(), mesh),
+    fvc::interpolate(alpha1)*phi1
+);
+// Mixture volume flux (divergence free after the pressure equation).
+surfaceScalarField phi
+(
+    IOobject("phi", runTime.timeName(), mesh),
+    alphaPhi1 + fvc::interpolate(alpha2)*phi2
+);
+surfaceScalarField alphaPhi2("alphaPhi.gas", phi - alphaPhi1);
+
+// Closures.
+denseTfm::ktgfCoeffs ktgf(alpha1);
+
+volScalarField beta
+(
+    IOobject("beta", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedScalar(dimDensity/dimTime, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+volScalarField Pf
+(
+    IOobject("Pf.solids", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedScalar(dimPressure, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+volScalarField dPf
+(
+    IOobject("dPfdAlpha.solids", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedScalar(dimPressure, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+// Total solids normal stress P_s(kinetic) + P_f(frictional) [Pa]; written.
+volScalarField Ps
+(
+    IOobject("Ps.solids", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedScalar(dimPressure, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+// dPs/d alpha at constant theta [Pa] (implicit solids-pressure correction).
+volScalarField pPrime
+(
+    IOobject("pPrime.solids", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedScalar(dimPressure, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+// Face coefficients of the solids flux sensitivity to grad(Ps), kept from
+// the last pressure solve for the implicit alpha correction (m^3 s/kg).
+surfaceScalarField rA1Pf
+(
+    IOobject("rA1P", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimVolume*dimTime/dimMass, Zero)
+);
+
+// Patches whose fluxes are prescribed by the velocity BCs: p is
+// fixedFluxPressure there (walls, inlets).
+labelList fixedFluxPatches;
+forAll(p.boundaryField(), patchi)
+{
+    if (isA<fixedFluxPressureFvPatchScalarField>(p.boundaryField()[patchi]))
+    {
+        fixedFluxPatches.append(patchi);
+    }
+}
+
+mesh.setFluxRequired(p.name());
+mesh.setFluxRequired(alpha1.name());
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);

@@ -1,0 +1,119 @@
+// Pressure from the total volume continuity div(alpha1_f phi1 + alpha2_f phi2) = 0
+// with partial elimination of the drag on the faces.
+//
+// Face momentum of phase k (A_k = U_kEqn.A(), which holds beta; H_k = U_kEqn.H()):
+//     A1 phi1 = X1 - alpha1 snGrad(p)|Sf| + beta phi2
+//     A2 phi2 = X2 - alpha2 snGrad(p)|Sf| + beta phi1
+//     X1 = A1 flux(H1/A1) + alpha1 rho_s ddtCorr1 + alpha1 rho_s g.Sf - snGrad(Ps)|Sf|
+//     X2 = A2 flux(H2/A2) + alpha2 rho_g ddtCorr2 + alpha2 rho_g g.Sf
+// The 2x2 system is solved exactly for (phi1, phi2) (det = A1 A2 - beta^2
+// = a1 a2 + beta (a1 + a2) > 0), so the drag is fully implicit and the time
+// step is not limited by the drag relaxation time:
+//     phi_k = phiStar_k - D_k snGrad(p)|Sf|,
+//     phiStar1 = (A2 X1 + beta X2)/det,  D1 = (A2 alpha1 + beta alpha2)/det
+//     phiStar2 = (A1 X2 + beta X1)/det,  D2 = (A1 alpha2 + beta alpha1)/det
+// and the pressure equation is laplacian(alpha1 D1 + alpha2 D2, p) = div(phiStar).
+{
+    const surfaceScalarField alpha1f("alpha1f", fvc::interpolate(alpha1));
+    const surfaceScalarField alpha2f("alpha2f", 1.0 - alpha1f);
+    const surfaceScalarField betaf("betaf", fvc::interpolate(beta));
+
+    const volScalarField A1(U1Eqn.A());
+    const volScalarField A2(U2Eqn.A());
+    const surfaceScalarField A1f("A1f", fvc::interpolate(A1));
+    const surfaceScalarField A2f("A2f", fvc::interpolate(A2));
+    const surfaceScalarField det("det", A1f*A2f - sqr(betaf));
+
+    const volVectorField HbyA1("HbyA1", U1Eqn.H()/A1);
+    const volVectorField HbyA2("HbyA2", U2Eqn.H()/A2);
+
+    const surfaceScalarField ghf("ghf", g & mesh.Sf());
+
+    const surfaceScalarField X1
+    (
+        "X1",
+        A1f*fvc::flux(HbyA1)
+      + fvc::interpolate(rhoS*alphaEff1)*fvc::ddtCorr(U1, phi1)
+      + alpha1f*rhoS*ghf
+      - fvc::snGrad(Ps)*mesh.magSf()
+    );
+    const surfaceScalarField X2
+    (
+        "X2",
+        A2f*fvc::flux(HbyA2)
+      + fvc::interpolate(rhoG*alpha2)*fvc::ddtCorr(U2, phi2)
+      + alpha2f*rhoG*ghf
+    );
+
+    const surfaceScalarField phiStar1("phiStar1", (A2f*X1 + betaf*X2)/det);
+    const surfaceScalarField phiStar2("phiStar2", (A1f*X2 + betaf*X1)/det);
+    const surfaceScalarField D1("D1", (A2f*alpha1f + betaf*alpha2f)/det);
+    const surfaceScalarField D2("D2", (A1f*alpha2f + betaf*alpha1f)/det);
+    const surfaceScalarField Dmix("Dmix", alpha1f*D1 + alpha2f*D2);
+    surfaceScalarField phiStar("phiStar", alpha1f*phiStar1 + alpha2f*phiStar2);
+
+    // Solids flux sensitivity to the Ps force, for the implicit alpha correction.
+    rA1Pf = A2f/det;
+
+    // Patches with prescribed phase velocities (walls, inlets): the gas
+    // momentum normal to the face sets snGrad(p) (gas hydrostatics plus the
+    // drag at the face), and phiStar is set so that the mixture flux there
+    // is exactly alpha1_f U1_b.Sf + alpha2_f U2_b.Sf.
+    for (const label patchi : fixedFluxPatches)
+    {
+        const fvsPatchScalarField& magSfp = mesh.magSf().boundaryField()[patchi];
+        const vectorField& Sfp = mesh.Sf().boundaryField()[patchi];
+        const scalarField phi1b(U1.boundaryField()[patchi] & Sfp);
+        const scalarField phi2b(U2.boundaryField()[patchi] & Sfp);
+        const scalarField& a1b = alpha1f.boundaryField()[patchi];
+        const scalarField& a2b = alpha2f.boundaryField()[patchi];
+        const scalarField snGradp
+        (
+            (a2b*rhoG.value()*ghf.boundaryField()[patchi]
+           + betaf.boundaryField()[patchi]*(phi1b - phi2b))
+           /(max(a2b, 1e-6)*magSfp)
+        );
+        refCast<fixedFluxPressureFvPatchScalarField>(p.boundaryFieldRef()[patchi])
+            .updateSnGrad(snGradp);
+        phiStar.boundaryFieldRef()[patchi] =
+            a1b*phi1b + a2b*phi2b + Dmix.boundaryField()[patchi]*snGradp*magSfp;
+    }
+
+    while (pimple.correctNonOrthogonal())
+    {
+        fvScalarMatrix pEqn
+        (
+            fvm::laplacian(Dmix, p) == fvc::div(phiStar)
+        );
+        pEqn.setReference(pRefCell, pRefValue);
+        pEqn.solve();
+
+        if (pimple.finalNonOrthogonalIter())
+        {
+            phi = phiStar - pEqn.flux();
+
+            const surfaceScalarField snGradpSf(fvc::snGrad(p)*mesh.magSf());
+            phi1 = phiStar1 - D1*snGradpSf;
+            phi2 = phiStar2 - D2*snGradpSf;
+            for (const label patchi : fixedFluxPatches)
+            {
+                const vectorField& Sfp = mesh.Sf().boundaryField()[patchi];
+                phi1.boundaryFieldRef()[patchi] = U1.boundaryField()[patchi] & Sfp;
+                phi2.boundaryFieldRef()[patchi] = U2.boundaryField()[patchi] & Sfp;
+            }
+        }
+    }
+
+    U1 = fvc::reconstruct(phi1);
+    U1.correctBoundaryConditions();
+    U2 = fvc::reconstruct(phi2);
+    U2.correctBoundaryConditions();
+
+    alphaPhi2 = phi - alphaPhi1;
+
+    Info<< "mixture continuity error: "
+        << runTime.deltaTValue()*gMax(mag(fvc::div(phi))().primitiveField())
+        << " max|U.solids| " << gMax(mag(U1)().primitiveField())
+        << " max|U.gas| " << gMax(mag(U2)().primitiveField())
+        << endl;
+}

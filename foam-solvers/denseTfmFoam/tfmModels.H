@@ -1,0 +1,571 @@
+/*---------------------------------------------------------------------------*\
+    denseBed: denseTfmFoam
+-------------------------------------------------------------------------------
+Class
+    Foam::denseTfm::tfmModels
+
+Description
+    What denseTfmFoam reads from constant/tfmProperties, and every call into
+    the closures library (coupling/closures): the drag law and the radial
+    distribution by name, and the KTGF closures of models.md §3.2 in the
+    mixture-volume convention of GranularState.h.  No correlation constant
+    of the thesis is written here; the one solver-level model is the
+    optional Johnson-Jackson frictional normal stress (off by default, as in
+    the thesis; docs/tfm.md explains why the static-bed tests switch it on).
+
+    The KTGF coefficients are evaluated per cell at theta = 1 and scaled by
+    theta^n (P_s, gamma_1 ~ theta; mu_s, lambda_s, kappa_s ~ theta^1/2;
+    gamma_0 ~ theta^3/2).  That homogeneity is what the algebraic
+    (local-equilibrium) theta needs; the constructor checks it against the
+    closures at theta = 4 and stops if a closure ever loses it.
+
+    Out-of-range states are never clipped silently: a solids fraction
+    brought into [0, 0.999 maxPacking] for the closures is counted
+    (closureLimiter), and a ClosureError becomes a FatalError naming the
+    cell and the closure's message.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef denseTfm_tfmModels_H
+#define denseTfm_tfmModels_H
+
+#include "fvCFD.H"
+#include "closureFields.H"
+
+#include "denseBed/closures/drag/DragLaws.h"
+#include "denseBed/closures/kineticTheory/TwoFluidClosures.h"
+
+#include <cmath>
+#include <string>
+
+namespace Foam
+{
+namespace denseTfm
+{
+
+//- KTGF coefficient fields at theta = 1 (cell values; zeroGradient patches)
+struct ktgfCoeffs
+{
+    volScalarField p1;      // P_s/theta [kg/m^3]
+    volScalarField dp1;     // d(P_s/theta)/d alpha along g0(alpha) [kg/m^3]
+    volScalarField mu1;     // mu_s/sqrt(theta) (mixture volume) [kg/m^2/s * s/m]
+    volScalarField lambda1; // lambda_s/sqrt(theta)
+    volScalarField kappa1;  // kappa_s/sqrt(theta)
+    volScalarField gamma01; // gamma_0/theta^3/2
+    volScalarField gamma11; // gamma_1/theta
+    volScalarField g0;      // radial distribution [-]
+
+    explicit ktgfCoeffs(const volScalarField& alpha)
+    :
+        p1(make(alpha, "p1", dimDensity)),
+        dp1(make(alpha, "dp1", dimDensity)),
+        mu1(make(alpha, "mu1", dimDensity*dimLength)),
+        lambda1(make(alpha, "lambda1", dimDensity*dimLength)),
+        kappa1(make(alpha, "kappa1", dimDensity*dimLength)),
+        gamma01(make(alpha, "gamma01", dimDensity/dimLength)),
+        gamma11(make(alpha, "gamma11", dimDensity)),
+        g0(make(alpha, "g0", dimless))
+    {}
+
+    static volScalarField make
+    (
+        const volScalarField& alpha,
+        const word& name,
+        const dimensionSet& dims
+    )
+    {
+        return volScalarField
+        (
+            IOobject
+            (
+                IOobject::groupName(name, alpha.group()),
+                alpha.time().timeName(),
+                alpha.mesh(),
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            alpha.mesh(),
+            dimensionedScalar(dims, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        );
+    }
+};
+
+
+class tfmModels
+{
+public:
+
+    enum class thetaModel { algebraic, transport };
+    enum class frictionModel { none, JohnsonJackson };
+
+private:
+
+    IOdictionary dict_;
+
+    word dragName_;
+    bool noDrag_;
+    ::denseBed::closures::drag::DragLawEntry drag_;
+    ::denseBed::closures::kineticTheory::RadialDistributionModel rdf_;
+
+    scalar maxPacking_;
+    scalar restitution_;
+    thetaModel thetaModel_;
+    scalar dp_;
+    scalar rhoS_;
+    scalar rhoG_;
+    scalar muG_;
+    scalar residualAlpha_;
+    scalar thetaMax_;
+
+    frictionModel friction_;
+    scalar Fr_, etaF_, pF_, alphaMinF_, deltaF_;
+
+    mutable denseFoamModels::closureLimiter alphaLimiter_;
+    mutable denseFoamModels::closureLimiter thetaLimiter_;
+
+
+    // Private helpers
+
+    template<class T>
+    T readPositive(const dictionary& d, const word& key) const
+    {
+        const T v = d.get<T>(key);
+        if (!(v > 0))
+        {
+            FatalIOErrorInFunction(d)
+                << "tfmProperties: " << d.dictName() << "." << key << " = "
+                << v << " must be > 0" << exit(FatalIOError);
+        }
+        return v;
+    }
+
+    ::denseBed::closures::kineticTheory::GranularState state
+    (
+        scalar alpha,
+        scalar theta
+    ) const
+    {
+        return ::denseBed::closures::kineticTheory::granularState
+        (
+            alpha, dp_, rhoS_, theta, restitution_, maxPacking_, rdf_
+        );
+    }
+
+    //- P_s/theta at (alpha, g0) with g0 given (P_s is linear in g0)
+    scalar p1At(scalar alpha, scalar g0) const
+    {
+        ::denseBed::closures::kineticTheory::GranularState s
+            {alpha, dp_, rhoS_, 1.0, restitution_, g0};
+        return ::denseBed::closures::kineticTheory::solidsPressure(s);
+    }
+
+
+public:
+
+    explicit tfmModels(const fvMesh& mesh)
+    :
+        dict_
+        (
+            IOobject
+            (
+                "tfmProperties",
+                mesh.time().constant(),
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE
+            )
+        ),
+        noDrag_(false),
+        drag_{nullptr, nullptr, nullptr},
+        rdf_(::denseBed::closures::kineticTheory::defaultRadialDistributionModel()),
+        alphaLimiter_
+        (
+            "denseTfmFoam closures",
+            "alpha.solids outside [0, 0.999 maxPacking]: closures evaluated at the nearest bound"
+        ),
+        thetaLimiter_
+        (
+            "denseTfmFoam algebraic Theta",
+            "Theta above thetaMax: set to thetaMax"
+        )
+    {
+        using namespace ::denseBed::closures;
+
+        dragName_ = dict_.get<word>("dragModel");
+        if (dragName_ == "none")
+        {
+            noDrag_ = true;
+        }
+        else
+        {
+            try
+            {
+                drag_ = drag::findDragLaw(dragName_);
+            }
+            catch (const ::denseBed::ClosureError&)
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "tfmProperties: dragModel " << dragName_
+                    << " is unknown; valid values: " << drag::dragLawNames().c_str()
+                    << ", none (no gas-solids coupling, for granular-only tests)"
+                    << exit(FatalIOError);
+            }
+        }
+
+        const word rdfName = dict_.get<word>("radialDistribution");
+        try
+        {
+            rdf_ = kineticTheory::findRadialDistribution(rdfName);
+        }
+        catch (const ::denseBed::ClosureError&)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "tfmProperties: radialDistribution " << rdfName
+                << " is unknown; valid values: "
+                << kineticTheory::radialDistributionNames().c_str()
+                << exit(FatalIOError);
+        }
+
+        maxPacking_ = dict_.get<scalar>("maxPacking");
+        if (!(maxPacking_ > 0 && maxPacking_ < 1))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "tfmProperties: maxPacking = " << maxPacking_
+                << " must lie in (0, 1) (thesis default 0.60)" << exit(FatalIOError);
+        }
+        restitution_ = dict_.get<scalar>("restitution");
+        if (!(restitution_ >= 0 && restitution_ <= 1))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "tfmProperties: restitution = " << restitution_
+                << " must lie in [0, 1]" << exit(FatalIOError);
+        }
+
+        const word thetaName = dict_.get<word>("granularTemperature");
+        if (thetaName == "algebraic")
+        {
+            thetaModel_ = thetaModel::algebraic;
+        }
+        else if (thetaName == "transport")
+        {
+            thetaModel_ = thetaModel::transport;
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict_)
+                << "tfmProperties: granularTemperature " << thetaName
+                << " is unknown; valid values: algebraic, transport"
+                << exit(FatalIOError);
+        }
+
+        const dictionary& particles = dict_.subDict("particles");
+        dp_ = readPositive<scalar>(particles, "diameter");
+        rhoS_ = readPositive<scalar>(particles, "density");
+        const dictionary& gas = dict_.subDict("gas");
+        rhoG_ = readPositive<scalar>(gas, "density");
+        muG_ = readPositive<scalar>(gas, "viscosity");
+
+        residualAlpha_ = dict_.getOrDefault<scalar>("residualAlpha", 1e-6);
+        thetaMax_ = dict_.getOrDefault<scalar>("thetaMax", 100.0);
+
+        const word frictionName =
+            dict_.getOrDefault<word>("frictionalPressure", "none");
+        if (frictionName == "none")
+        {
+            friction_ = frictionModel::none;
+        }
+        else if (frictionName == "JohnsonJackson")
+        {
+            friction_ = frictionModel::JohnsonJackson;
+            const dictionary& c = dict_.subDict("JohnsonJacksonCoeffs");
+            Fr_ = readPositive<scalar>(c, "Fr");
+            etaF_ = readPositive<scalar>(c, "eta");
+            pF_ = readPositive<scalar>(c, "p");
+            alphaMinF_ = readPositive<scalar>(c, "alphaMinFriction");
+            deltaF_ = c.getOrDefault<scalar>("delta", 1e-3);
+            if (!(alphaMinF_ < maxPacking_))
+            {
+                FatalIOErrorInFunction(c)
+                    << "tfmProperties: JohnsonJacksonCoeffs.alphaMinFriction = "
+                    << alphaMinF_ << " must be below maxPacking = " << maxPacking_
+                    << exit(FatalIOError);
+            }
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict_)
+                << "tfmProperties: frictionalPressure " << frictionName
+                << " is unknown; valid values: none, JohnsonJackson"
+                << exit(FatalIOError);
+        }
+
+        checkHomogeneity();
+
+        Info<< "denseTfmFoam models:" << nl
+            << "    dragModel          " << dragName_
+            << (noDrag_ ? word(" (no coupling)") : word(word(" (") + drag_.citation + ")")) << nl
+            << "    radialDistribution " << rdf_.name << " (" << rdf_.citation << ")" << nl
+            << "    maxPacking " << maxPacking_ << ", restitution " << restitution_ << nl
+            << "    granularTemperature " << thetaName << nl
+            << "    particles d = " << dp_ << " m, rho = " << rhoS_ << " kg/m3" << nl
+            << "    gas rho = " << rhoG_ << " kg/m3, mu = " << muG_ << " Pa s" << nl
+            << "    frictionalPressure " << frictionName << nl << endl;
+    }
+
+
+    // Access
+
+        scalar dp() const { return dp_; }
+        scalar rhoS() const { return rhoS_; }
+        scalar rhoG() const { return rhoG_; }
+        scalar muG() const { return muG_; }
+        scalar maxPacking() const { return maxPacking_; }
+        scalar residualAlpha() const { return residualAlpha_; }
+        bool transportTheta() const { return thetaModel_ == thetaModel::transport; }
+
+
+    //- Solids fraction the closures see, counted when it is moved
+    scalar closureAlpha(scalar a, label& nLimited) const
+    {
+        const scalar cap =
+            ::denseBed::closures::kineticTheory::radialDistributionCapFraction*maxPacking_;
+        if (a < 0)
+        {
+            ++nLimited;
+            return 0;
+        }
+        if (a > cap)
+        {
+            ++nLimited;
+            return cap;
+        }
+        return a;
+    }
+
+
+    //- Check the theta-homogeneity the scaling relies on (theta = 1 vs 4)
+    void checkHomogeneity() const
+    {
+        using namespace ::denseBed::closures::kineticTheory;
+        const scalar a = 0.4*maxPacking_;
+        const GranularState s1 = state(a, 1.0), s4 = state(a, 4.0);
+        const scalar r[5] =
+        {
+            solidsPressure(s4)/solidsPressure(s1),
+            solidsShearViscosity(s4)/solidsShearViscosity(s1),
+            granularConductivity(s4)/granularConductivity(s1),
+            collisionalDissipationDivergenceCoefficient(s4)
+           /max(collisionalDissipationDivergenceCoefficient(s1), VSMALL),
+            collisionalDissipationRate(s4)/max(collisionalDissipationRate(s1), VSMALL)
+        };
+        const scalar expect[5] = {4, 2, 2, 4, 8};
+        for (int i = 0; i < (restitution_ < 1 ? 5 : 3); ++i)
+        {
+            if (mag(r[i] - expect[i]) > 1e-9*expect[i])
+            {
+                FatalErrorInFunction
+                    << "closure " << i << " is not homogeneous in theta (ratio "
+                    << r[i] << ", expected " << expect[i]
+                    << "): denseTfmFoam's theta scaling needs updating"
+                    << exit(FatalError);
+            }
+        }
+    }
+
+
+    //- KTGF coefficients at theta = 1 for every cell
+    void updateKtgf(const volScalarField& alpha, ktgfCoeffs& k) const
+    {
+        using namespace ::denseBed::closures::kineticTheory;
+        label nLimited = 0;
+        label celli = 0;
+        try
+        {
+            forAll(alpha, i)
+            {
+                celli = i;
+                const scalar a = closureAlpha(alpha[i], nLimited);
+                const scalar g0 = rdf_.g0(a, maxPacking_);
+                const GranularState s{a, dp_, rhoS_, 1.0, restitution_, g0};
+                k.g0[i] = g0;
+                k.p1[i] = solidsPressure(s);
+                k.mu1[i] = solidsShearViscosity(s);
+                k.lambda1[i] = solidsBulkViscosity(s);
+                k.kappa1[i] = granularConductivity(s);
+                k.gamma01[i] = collisionalDissipationRate(s);
+                k.gamma11[i] = collisionalDissipationDivergenceCoefficient(s);
+
+                // d(P_s/theta)/d alpha from the closure alone: P_s is
+                // quadratic in alpha at fixed g0 (3-point difference is
+                // exact) and linear in g0 (difference g0 -> 2 g0).
+                const scalar h = 1e-2;
+                const scalar dPda =
+                    (p1At(a + h, g0) - p1At(max(a - h, 0.0), g0))
+                   /(a + h - max(a - h, 0.0));
+                const scalar dPdg0 = (p1At(a, 2*g0) - p1At(a, g0))/g0;
+                k.dp1[i] = dPda + dPdg0*rdf_.dg0(max(a, 1e-3*maxPacking_), maxPacking_);
+            }
+        }
+        catch (const ::denseBed::ClosureError& err)
+        {
+            FatalErrorInFunction
+                << "KTGF closures rejected the state at cell " << celli
+                << " (alpha.solids = " << alpha[celli] << ")" << nl
+                << "    " << err.what() << exit(FatalError);
+        }
+        alphaLimiter_.add(nLimited);
+        k.p1.correctBoundaryConditions();
+        k.dp1.correctBoundaryConditions();
+        k.mu1.correctBoundaryConditions();
+        k.lambda1.correctBoundaryConditions();
+        k.kappa1.correctBoundaryConditions();
+        k.gamma01.correctBoundaryConditions();
+        k.gamma11.correctBoundaryConditions();
+        k.g0.correctBoundaryConditions();
+    }
+
+
+    //- Exchange coefficient beta from the named drag law (cells);
+    //  evaluated at max(alpha, residualAlpha) so that a dilute solids
+    //  velocity still relaxes to the gas.
+    void updateBeta
+    (
+        const volScalarField& alpha,
+        const volVectorField& Ug,
+        const volVectorField& Us,
+        volScalarField& beta
+    ) const
+    {
+        if (noDrag_)
+        {
+            beta = dimensionedScalar(beta.dimensions(), Zero);
+            return;
+        }
+        using namespace ::denseBed::closures::drag;
+        label nLimited = 0;
+        label celli = 0;
+        try
+        {
+            forAll(alpha, i)
+            {
+                celli = i;
+                const scalar a =
+                    max(closureAlpha(alpha[i], nLimited), residualAlpha_);
+                const DragState s = DragState::monodisperse
+                (
+                    a, mag(Ug[i] - Us[i]), dp_, rhoG_, muG_
+                );
+                beta[i] = drag_.evaluate(s).beta;
+            }
+        }
+        catch (const ::denseBed::ClosureError& err)
+        {
+            FatalErrorInFunction
+                << "drag law " << dragName_ << " rejected the state at cell "
+                << celli << nl << "    " << err.what() << exit(FatalError);
+        }
+        alphaLimiter_.add(nLimited);
+        beta.correctBoundaryConditions();
+    }
+
+
+    //- Frictional normal stress (Johnson & Jackson 1987 form) and its
+    //  alpha derivative; zero when frictionalPressure is none.
+    void frictionalPressure
+    (
+        const volScalarField& alpha,
+        volScalarField& Pf,
+        volScalarField& dPf
+    ) const
+    {
+        Pf = dimensionedScalar(Pf.dimensions(), Zero);
+        dPf = dimensionedScalar(dPf.dimensions(), Zero);
+        if (friction_ == frictionModel::none)
+        {
+            return;
+        }
+        forAll(alpha, i)
+        {
+            const scalar a = alpha[i];
+            if (a > alphaMinF_)
+            {
+                const scalar gap = max(maxPacking_ - a, deltaF_);
+                const scalar num = std::pow(a - alphaMinF_, etaF_);
+                Pf[i] = Fr_*num/std::pow(gap, pF_);
+                dPf[i] =
+                    Fr_*
+                    (
+                        etaF_*std::pow(a - alphaMinF_, etaF_ - 1)/std::pow(gap, pF_)
+                      + (maxPacking_ - a > deltaF_ ? pF_*num/std::pow(gap, pF_ + 1) : 0.0)
+                    );
+            }
+        }
+        Pf.correctBoundaryConditions();
+        dPf.correctBoundaryConditions();
+    }
+
+
+    //- Algebraic (local-equilibrium) theta of T4-5 without transport:
+    //  0 = -P_s div u + lambda (div u)^2 + 2 mu devD:devD - 3 beta theta
+    //      - gamma_0 + gamma_1 div u,
+    //  (theta = 0 where alpha <= residualAlpha), with the theta^n scaling, a quadratic in s = sqrt(theta):
+    //  gamma01 s^2 + [(p1 - gamma11) div u + 3 beta] s
+    //      - [lambda1 (div u)^2 + 2 mu1 devD:devD] = 0.
+    void algebraicTheta
+    (
+        const volScalarField& alpha,
+        const ktgfCoeffs& k,
+        const volScalarField& beta,
+        const volTensorField& gradUs,
+        volScalarField& theta
+    ) const
+    {
+        label nLimited = 0;
+        forAll(theta, i)
+        {
+            const symmTensor D = symm(gradUs[i]);
+            const scalar divU = tr(D);
+            const symmTensor devD = dev(D);
+            const scalar a = k.gamma01[i];
+            const scalar b = (k.p1[i] - k.gamma11[i])*divU + 3*beta[i];
+            const scalar c = k.lambda1[i]*sqr(divU) + 2*k.mu1[i]*(devD && devD);
+            scalar s = 0;
+            // No solids, no granular temperature (the dilute mixture-volume
+            // viscosity would otherwise heat empty cells without bound).
+            if (c > 0 && alpha[i] > residualAlpha_)
+            {
+                const scalar disc = std::sqrt(max(sqr(b) + 4*a*c, 0.0));
+                if (b >= 0)
+                {
+                    s = 2*c/(b + disc + VSMALL);
+                }
+                else if (a > 0)
+                {
+                    s = (-b + disc)/(2*a);
+                }
+                else
+                {
+                    s = std::sqrt(thetaMax_);
+                }
+            }
+            scalar th = sqr(s);
+            if (th > thetaMax_)
+            {
+                ++nLimited;
+                th = thetaMax_;
+            }
+            theta[i] = th;
+        }
+        thetaLimiter_.add(nLimited);
+        theta.correctBoundaryConditions();
+    }
+};
+
+
+} // End namespace denseTfm
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
