@@ -88,6 +88,7 @@ int main(int argc, char *argv[])
         );
 
         runTime.write();
+        coupling.write(runTime);
         runTime.printExecutionTime(Info);
     }
 

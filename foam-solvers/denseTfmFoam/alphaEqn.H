@@ -8,6 +8,8 @@
 //        G = alpha1_f (A2/det)_f pPrime_f
 //    ((A2/det)_f the face sensitivity of phi1 to the Ps force, from pEqn.H),
 //    which is what keeps the packing stable at large dPs/dalpha;
+//    Its flux is limited face by face so that 0 <= alpha1 <= alphaMax holds
+//    after it (the MULES step alone bounds the explicit part);
 // 3. alpha1 = alpha1_old - dt div(alphaPhi1) from the final fluxes, so that
 //    the solids volume is conserved to round-off whatever the solver
 //    tolerance.
@@ -26,19 +28,18 @@
         scalarField(mesh.nCells(), alphaMax),
         scalarField(mesh.nCells(), 0.0)
     );
+    const scalarField alphaStar(alpha1.primitiveField());
 
     surfaceScalarField Gamma
     (
         "Gamma.solids",
         fvc::interpolate(alpha1)*rA1Pf*fvc::interpolate(pPrime)
     );
-    // No solids-pressure flux through walls, inlets or outlets.
+    // No solids-pressure flux through any patch (cyclics included, so the
+    // matrix and the limited fluxes below stay one discretisation).
     forAll(Gamma.boundaryField(), patchi)
     {
-        if (!Gamma.boundaryField()[patchi].coupled())
-        {
-            Gamma.boundaryFieldRef()[patchi] = 0;
-        }
+        Gamma.boundaryFieldRef()[patchi] = 0;
     }
 
     fvScalarMatrix alpha1Eqn
@@ -49,10 +50,65 @@
     );
     alpha1Eqn.solve();
 
-    // The correction flux, from the same discretisation as the matrix.
-    alphaPhi1 +=
-        -Gamma*fvc::snGrad(alpha1 - alpha10, "snGrad(alpha.solids)")*mesh.magSf();
+    // The correction flux, from the same discretisation as the matrix ...
+    surfaceScalarField alphaPhiCorr
+    (
+        "alphaPhiCorr",
+        -Gamma*fvc::snGrad(alpha1 - alpha10, "snGrad(alpha.solids)")*mesh.magSf()
+    );
 
+    // ... limited (one Zalesak-type pass) so that no cell loses more solids
+    // than the MULES step left in it, nor gains more than fills it to
+    // maxPacking: 0 <= alpha1 <= alphaMax after the correction.
+    {
+        const scalar dt = runTime.deltaTValue();
+        const scalarField& V = mesh.V().field();
+        const labelUList& own = mesh.owner();
+        const labelUList& nei = mesh.neighbour();
+        scalarField& F = alphaPhiCorr.primitiveFieldRef();
+        scalarField qOut(mesh.nCells(), 0.0), qIn(mesh.nCells(), 0.0);
+        forAll(F, facei)
+        {
+            const label from = F[facei] > 0 ? own[facei] : nei[facei];
+            const label to = F[facei] > 0 ? nei[facei] : own[facei];
+            qOut[from] += mag(F[facei]);
+            qIn[to] += mag(F[facei]);
+        }
+        const scalarField& aStar = alphaStar;
+        scalarField lOut(mesh.nCells(), 1.0), lIn(mesh.nCells(), 1.0);
+        forAll(lOut, celli)
+        {
+            if (qOut[celli] > 0)
+            {
+                lOut[celli] = min(1.0, max(aStar[celli], 0.0)*V[celli]/(dt*qOut[celli]));
+            }
+            if (qIn[celli] > 0)
+            {
+                lIn[celli] = min(1.0, max(alphaMax - aStar[celli], 0.0)*V[celli]/(dt*qIn[celli]));
+            }
+        }
+        label nLimited = 0;
+        forAll(F, facei)
+        {
+            const label from = F[facei] > 0 ? own[facei] : nei[facei];
+            const label to = F[facei] > 0 ? nei[facei] : own[facei];
+            const scalar lambda = min(lOut[from], lIn[to]);
+            if (lambda < 1)
+            {
+                ++nLimited;
+                F[facei] *= lambda;
+            }
+        }
+        reduce(nLimited, sumOp<label>());
+        if (nLimited)
+        {
+            Info<< "alpha.solids: solids-pressure correction limited on "
+                << nLimited << " faces" << endl;
+        }
+    }
+    alphaPhi1 += alphaPhiCorr;
+
+    // Final alpha from the final fluxes (a* is alpha10 - dt div(MULES flux)).
     alpha1.primitiveFieldRef() =
         alpha10.primitiveField()
       - runTime.deltaTValue()*fvc::surfaceIntegrate(alphaPhi1)().primitiveField();

@@ -19,6 +19,7 @@ Description
 #include "pimpleControl.H"
 #include "MULES.H"
 #include "IOmanip.H"
+#include "upwind.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "tfmModels.H"
 

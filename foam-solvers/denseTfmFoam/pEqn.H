@@ -2,20 +2,56 @@
 // with partial elimination of the drag on the faces.
 //
 // Face momentum of phase k (A_k = U_kEqn.A(), which holds beta; H_k = U_kEqn.H()):
-//     A1 phi1 = X1 - alpha1 snGrad(p)|Sf| + beta phi2
-//     A2 phi2 = X2 - alpha2 snGrad(p)|Sf| + beta phi1
-//     X1 = A1 flux(H1/A1) + alpha1 rho_s ddtCorr1 + alpha1 rho_s g.Sf - snGrad(Ps)|Sf|
-//     X2 = A2 flux(H2/A2) + alpha2 rho_g ddtCorr2 + alpha2 rho_g g.Sf
+//     A1 phi1 = X1 - alphaW1 snGrad(p)|Sf| + beta phi2
+//     A2 phi2 = X2 - alphaW2 snGrad(p)|Sf| + beta phi1
+//     X1 = A1 flux(H1/A1) + alpha1 rho_s ddtCorr1 + alphaW1 rho_s g.Sf - snGrad(Ps)|Sf|
+//     X2 = A2 flux(H2/A2) + alpha2 rho_g ddtCorr2 + alphaW2 rho_g g.Sf
+// (alphaW: the force weights below; alpha_f in the continuity sum: linear).
+// ddtCorr_k = (phi_k^old - flux(U_k^old))/dt with coupling coefficient 1:
+// the old-time momentum is the face flux itself (U_k is reconstructed from
+// phi_k), so a steady state is an exact face-force balance.  v1912's
+// fvc::ddtCorr scales it by 1 - |phi - flux(U)|/|phi|, which near a free
+// surface leaves rho alpha (flux(U) - phi)/dt as a spurious face force.
 // The 2x2 system is solved exactly for (phi1, phi2) (det = A1 A2 - beta^2
 // = a1 a2 + beta (a1 + a2) > 0), so the drag is fully implicit and the time
 // step is not limited by the drag relaxation time:
 //     phi_k = phiStar_k - D_k snGrad(p)|Sf|,
-//     phiStar1 = (A2 X1 + beta X2)/det,  D1 = (A2 alpha1 + beta alpha2)/det
-//     phiStar2 = (A1 X2 + beta X1)/det,  D2 = (A1 alpha2 + beta alpha1)/det
+//     phiStar1 = (A2 X1 + beta X2)/det,  D1 = (A2 alphaW1 + beta alphaW2)/det
+//     phiStar2 = (A1 X2 + beta X1)/det,  D2 = (A1 alphaW2 + beta alphaW1)/det
 // and the pressure equation is laplacian(alpha1 D1 + alpha2 D2, p) = div(phiStar).
 {
     const surfaceScalarField alpha1f("alpha1f", fvc::interpolate(alpha1));
     const surfaceScalarField alpha2f("alpha2f", 1.0 - alpha1f);
+    const surfaceScalarField ghf("ghf", g & mesh.Sf());
+    const dimensionedScalar rDeltaT("rDeltaT", dimless/dimTime, 1.0/runTime.deltaTValue());
+
+    // Face weights of the phase forces (gravity, -alpha grad p): the solids
+    // fraction of the cell ABOVE the face (upwind with respect to -g), so
+    // that each cell's weight rests on its lower face.  With linear weights a
+    // partly filled surface cell next to an empty one has no discrete
+    // equilibrium (half its weight on a face with no Ps difference) and the
+    // bed never comes to rest.  Faces parallel to g keep linear weights.
+    surfaceScalarField alphaW1f
+    (
+        "alphaW1f",
+        upwind<scalar>(mesh, ghf).interpolate(alpha1)
+    );
+    {
+        const scalar gMag = mag(g).value();
+        scalarField& w = alphaW1f.primitiveFieldRef();
+        forAll(w, facei)
+        {
+            if (mag(ghf[facei]) < 1e-8*gMag*mesh.magSf()[facei])
+            {
+                w[facei] = alpha1f[facei];
+            }
+        }
+        forAll(alphaW1f.boundaryField(), patchi)
+        {
+            alphaW1f.boundaryFieldRef()[patchi] = alpha1f.boundaryField()[patchi];
+        }
+    }
+    const surfaceScalarField alphaW2f("alphaW2f", 1.0 - alphaW1f);
     const surfaceScalarField betaf("betaf", fvc::interpolate(beta));
 
     const volScalarField A1(U1Eqn.A());
@@ -27,28 +63,26 @@
     const volVectorField HbyA1("HbyA1", U1Eqn.H()/A1);
     const volVectorField HbyA2("HbyA2", U2Eqn.H()/A2);
 
-    const surfaceScalarField ghf("ghf", g & mesh.Sf());
-
     const surfaceScalarField X1
     (
         "X1",
         A1f*fvc::flux(HbyA1)
-      + fvc::interpolate(rhoS*alphaEff1)*fvc::ddtCorr(U1, phi1)
-      + alpha1f*rhoS*ghf
+      + fvc::interpolate(rhoS*alphaEff1)*rDeltaT*(phi1.oldTime() - fvc::flux(U1.oldTime()))
+      + alphaW1f*rhoS*ghf
       - fvc::snGrad(Ps)*mesh.magSf()
     );
     const surfaceScalarField X2
     (
         "X2",
         A2f*fvc::flux(HbyA2)
-      + fvc::interpolate(rhoG*alpha2)*fvc::ddtCorr(U2, phi2)
-      + alpha2f*rhoG*ghf
+      + fvc::interpolate(rhoG*alpha2)*rDeltaT*(phi2.oldTime() - fvc::flux(U2.oldTime()))
+      + alphaW2f*rhoG*ghf
     );
 
     const surfaceScalarField phiStar1("phiStar1", (A2f*X1 + betaf*X2)/det);
     const surfaceScalarField phiStar2("phiStar2", (A1f*X2 + betaf*X1)/det);
-    const surfaceScalarField D1("D1", (A2f*alpha1f + betaf*alpha2f)/det);
-    const surfaceScalarField D2("D2", (A1f*alpha2f + betaf*alpha1f)/det);
+    const surfaceScalarField D1("D1", (A2f*alphaW1f + betaf*alphaW2f)/det);
+    const surfaceScalarField D2("D2", (A1f*alphaW2f + betaf*alphaW1f)/det);
     const surfaceScalarField Dmix("Dmix", alpha1f*D1 + alpha2f*D2);
     surfaceScalarField phiStar("phiStar", alpha1f*phiStar1 + alpha2f*phiStar2);
 

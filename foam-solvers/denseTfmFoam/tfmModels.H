@@ -116,6 +116,7 @@ private:
     scalar rhoG_;
     scalar muG_;
     scalar residualAlpha_;
+    scalar residualAlphaKtgf_;
     scalar thetaMax_;
 
     frictionModel friction_;
@@ -267,6 +268,11 @@ public:
         muG_ = readPositive<scalar>(gas, "viscosity");
 
         residualAlpha_ = dict_.getOrDefault<scalar>("residualAlpha", 1e-6);
+        // Below this solids fraction the algebraic theta is 0 (no KTGF
+        // stress): the dilute mixture-volume viscosity of a near-empty cell
+        // is finite at alpha -> 0 and, heated by the meaningless solids
+        // velocity there, makes the explicit stress terms unstable.
+        residualAlphaKtgf_ = dict_.getOrDefault<scalar>("residualAlphaKtgf", 1e-3);
         thetaMax_ = dict_.getOrDefault<scalar>("thetaMax", 100.0);
 
         const word frictionName =
@@ -509,7 +515,7 @@ public:
     //- Algebraic (local-equilibrium) theta of T4-5 without transport:
     //  0 = -P_s div u + lambda (div u)^2 + 2 mu devD:devD - 3 beta theta
     //      - gamma_0 + gamma_1 div u,
-    //  (theta = 0 where alpha <= residualAlpha), with the theta^n scaling, a quadratic in s = sqrt(theta):
+    //  (theta = 0 where alpha <= residualAlphaKtgf), with the theta^n scaling, a quadratic in s = sqrt(theta):
     //  gamma01 s^2 + [(p1 - gamma11) div u + 3 beta] s
     //      - [lambda1 (div u)^2 + 2 mu1 devD:devD] = 0.
     void algebraicTheta
@@ -533,7 +539,7 @@ public:
             scalar s = 0;
             // No solids, no granular temperature (the dilute mixture-volume
             // viscosity would otherwise heat empty cells without bound).
-            if (c > 0 && alpha[i] > residualAlpha_)
+            if (c > 0 && alpha[i] > residualAlphaKtgf_)
             {
                 const scalar disc = std::sqrt(max(sqr(b) + 4*a*c, 0.0));
                 if (b >= 0)

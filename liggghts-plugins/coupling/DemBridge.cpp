@@ -41,14 +41,17 @@ struct InsideLiggghts {
 };
 }  // namespace
 
-DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string& log, bool screen) {
+DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string& log, bool screen,
+                     const std::string& restartFile) {
     static const bool handlerRegistered = (std::atexit(reportLiggghtsExit) == 0);
     (void)handlerRegistered;
     activeLog = log;
     std::FILE* probe = std::fopen(script.c_str(), "r");
     if (!probe) throw std::runtime_error("DEM: cannot open the LIGGGHTS input script '" + script + "'");
     std::fclose(probe);
-    std::vector<std::string> args = {"denseDemFoam", "-log", log};
+    // ${resume} (0 or 1) and ${restartFile}: LIGGGHTS 3.8's if compares numbers, not strings.
+    std::vector<std::string> args = {"denseDemFoam", "-log", log, "-var", "restartFile", restartFile,
+                                     "-var", "resume", restartFile == "none" ? "0" : "1"};
     if (!screen) args.insert(args.end(), {"-screen", "none"});
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -78,10 +81,20 @@ void DemBridge::addDrag(const DragSettings& s) {
 }
 
 void DemBridge::evolve(int steps) {
+    // A full set-up every flow step: the forces of the first half kick are those of the new gas field
+    // (not the last sub-cycle's), and a run resumed from a restart file does exactly what the
+    // uninterrupted run did. It costs about one DEM step per sub-cycle.
     char line[64];
-    std::snprintf(line, sizeof line, setupDone_ ? "run %d pre no post no" : "run %d post no", steps);
+    std::snprintf(line, sizeof line, "run %d post no", steps);
     command(line);
-    setupDone_ = true;
+}
+
+void DemBridge::writeRestart(const std::string& path) { command("write_restart " + path); }
+
+void DemBridge::writeParticles(const std::string& path) {
+    command("write_dump all custom " + path +
+            " id type x y z vx vy vz radius modify sort id format "
+            "\"%d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"");
 }
 
 std::size_t DemBridge::localCount() const { return static_cast<std::size_t>(lmp_->atom->nlocal); }
@@ -89,6 +102,7 @@ long DemBridge::globalCount() const { return static_cast<long>(lmp_->atom->natom
 const double* DemBridge::positions() const { return lmp_->atom->nlocal ? lmp_->atom->x[0] : nullptr; }
 const double* DemBridge::velocities() const { return lmp_->atom->nlocal ? lmp_->atom->v[0] : nullptr; }
 const double* DemBridge::radii() const { return lmp_->atom->radius; }
+const int* DemBridge::tags() const { return lmp_->atom->tag; }
 const double* DemBridge::dragCoefficients() const { return drag_->dragCoefficient(); }
 const double* DemBridge::dragForces() const { return lmp_->atom->nlocal ? drag_->dragForce()[0] : nullptr; }
 

@@ -25,9 +25,12 @@ struct DragSettings {
 
 class DemBridge {
 public:
-    // Creates the instance on `comm`, registers the styles and runs `script` (from its own directory, as
-    // `denseLiggghts -in script` would). log: LIGGGHTS log file, or "none".
-    DemBridge(MPI_Comm comm, const std::string& script, const std::string& log, bool screen);
+    // Creates the instance on `comm`, registers the styles and runs `script` (as `denseLiggghts -in script`
+    // would). log: LIGGGHTS log file, or "none". restartFile: a LIGGGHTS restart to resume from, or
+    // "none"; the script sees ${resume} (1 if resuming, else 0) and ${restartFile}, and then reads the
+    // restart instead of creating the particles.
+    DemBridge(MPI_Comm comm, const std::string& script, const std::string& log, bool screen,
+              const std::string& restartFile = "none");
     ~DemBridge();
     DemBridge(const DemBridge&) = delete;
     DemBridge& operator=(const DemBridge&) = delete;
@@ -42,12 +45,18 @@ public:
     // Advances the DEM `steps` steps with the gas field frozen.
     void evolve(int steps);
 
+    // The DEM state for a restart (LIGGGHTS write_restart: particles, contact and wall histories), and a
+    // particle snapshot (dump custom: id type x y z vx vy vz radius, sorted by id, 17 digits).
+    void writeRestart(const std::string& path);
+    void writeParticles(const std::string& path);
+
     // Local particles (this rank), valid until the next evolve().
     std::size_t localCount() const;
     long globalCount() const;
     const double* positions() const;   // [n][3] [m]
     const double* velocities() const;  // [n][3] [m/s]
     const double* radii() const;       // [n] [m]
+    const int* tags() const;           // [n] particle ids
     const double* dragCoefficients() const;  // K_a [kg/s] of the last DEM step
     const double* dragForces() const;        // [n][3] drag of the last DEM step (without -V grad p) [N]
 
@@ -58,7 +67,6 @@ private:
     LAMMPS_NS::LAMMPS* lmp_ = nullptr;
     LAMMPS_NS::FixDragDense* drag_ = nullptr;
     cfdDem::PerParticleGasField gasField_;
-    bool setupDone_ = false;
 };
 
 }  // namespace denseBed::liggghts

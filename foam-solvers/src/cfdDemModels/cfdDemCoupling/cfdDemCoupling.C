@@ -198,10 +198,25 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
     drag.gasViscosity = gasViscosity_;
     try
     {
+        // Resuming from a written time: the DEM state written there with it.
+        const fileName restart(runTime.timePath()/"liggghts.restart");
+        const bool resume = isFile(restart);
+        if (runTime.value() > 0 && !resume)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "starting at t = " << runTime.timeName() << " but " << restart
+                << " does not exist: the DEM state is written with every time directory"
+                << exit(FatalIOError);
+        }
         dem_ = std::make_unique<denseBed::liggghts::DemBridge>
         (
-            MPI_COMM_WORLD, script, (runTime.path()/"log.liggghts"), false
+            MPI_COMM_WORLD, script, (runTime.path()/"log.liggghts"), false,
+            resume ? std::string(restart) : std::string("none")
         );
+        if (resume)
+        {
+            Info<< "CFD-DEM coupling: DEM resumed from " << restart << endl;
+        }
         dem_->addDrag(drag);
         clock_ = std::make_unique<denseBed::cfdDem::CouplingClock>
         (
@@ -225,6 +240,18 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
 
 
 Foam::cfdDemCoupling::~cfdDemCoupling() = default;
+
+
+void Foam::cfdDemCoupling::write(const Time& runTime)
+{
+    if (!runTime.writeTime())
+    {
+        return;
+    }
+    mkDir(runTime.timePath());
+    dem_->writeRestart(runTime.timePath()/"liggghts.restart");
+    dem_->writeParticles(runTime.timePath()/"particles.dump");
+}
 
 
 Foam::label Foam::cfdDemCoupling::particleCount() const
@@ -346,6 +373,8 @@ void Foam::cfdDemCoupling::setGasAtParticles
         gas.gasDensity()[a] = gasDensity_;
         gas.gasViscosity()[a] = gasViscosity_;
     }
+    // The DEM may reorder its particles during the sub-cycle (sorting, exchange): values go by id.
+    gas.setTags(dem_->tags());
     mapSeconds_ += seconds() - t0;
 }
 

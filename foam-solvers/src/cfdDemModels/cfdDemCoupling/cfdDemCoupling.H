@@ -99,6 +99,10 @@ public:
     //- Advances the DEM one flow step.
     void evolveDem();
 
+    //- At write times: the DEM restart (liggghts.restart) and a particle snapshot (particles.dump) in
+    //  the time directory, so that a run restarted from it continues the same DEM state.
+    void write(const Time& runTime);
+
     //- Total volume of the particles [m3] (for the conservation check).
     scalar particleVolume() const;
 

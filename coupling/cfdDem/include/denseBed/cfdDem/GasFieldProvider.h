@@ -11,6 +11,7 @@
 // local particles and then reads plain strided arrays, with no virtual call per particle. A uniform field
 // is a stride-0 view of a few numbers, so it costs no per-particle storage. Nothing here allocates per
 // step: PerParticleGasField grows its arrays only when the particle count exceeds the capacity.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -180,26 +181,79 @@ public:
     void enableSpeciesSolidsFraction(bool on) { hasSpecies_ = on; }
     void enableSauterDiameter(bool on) { hasSauter_ = on; }
 
+    // The particle ids of the filled arrays, in their order. With them, fields() follows the particles
+    // when the DEM reorders them after the fill (atom sorting and exchange at a neighbour-list rebuild
+    // inside the sub-cycle, a restart): it serves the values of particle `tag` wherever it now sits.
+    void setTags(const int* tags) {
+        tags_.assign(tags, tags + count_);
+        int maxTag = 0;
+        for (int t : tags_) maxTag = std::max(maxTag, t);
+        if (static_cast<std::size_t>(maxTag) + 1 > slotOfTag_.size()) slotOfTag_.resize(maxTag + 1 + maxTag / 4, -1);
+        for (std::size_t i = 0; i < count_; ++i) slotOfTag_[tags_[i]] = static_cast<int>(i);
+    }
+
     GasFieldView fields(const ParticleView& particles) override {
         if (particles.count != count_)
             throw ClosureError("PerParticleGasField: filled for " + std::to_string(count_) +
                                " particles, asked for " + std::to_string(particles.count) +
                                " (refill after the DEM particles change)");
-        GasFieldView v;
-        v.velocity = {velocity_.data(), 3};
-        v.voidFraction = {voidFraction_.data(), 1};
-        v.pressureGradient = {pressureGradient_.data(), 3};
-        v.gasDensity = {gasDensity_.data(), 1};
-        v.gasViscosity = {gasViscosity_.data(), 1};
-        if (hasSpecies_) v.speciesSolidsFraction = {speciesSolidsFraction_.data(), 1};
-        if (hasSauter_) v.sauterDiameter = {sauterDiameter_.data(), 1};
-        return v;
+        const std::size_t n = count_;
+        bool sameOrder = tags_.empty() || particles.tag == nullptr;
+        if (!sameOrder) {
+            sameOrder = true;
+            for (std::size_t i = 0; i < n && sameOrder; ++i) sameOrder = particles.tag[i] == tags_[i];
+        }
+        if (sameOrder) return view(velocity_.data(), pressureGradient_.data(), voidFraction_.data(),
+                                   gasDensity_.data(), gasViscosity_.data(), speciesSolidsFraction_.data(),
+                                   sauterDiameter_.data());
+        // Reordered: gather each particle's values by id into scratch arrays (no allocation once grown).
+        const std::size_t c = std::max<std::size_t>(capacity_, 1);
+        reorder_.resize(11 * c);
+        double* u = reorder_.data();
+        double* g = u + 3 * c;
+        double* e = g + 3 * c;
+        double* density = e + c;
+        double* viscosity = density + c;
+        double* species = viscosity + c;
+        double* sauter = species + c;
+        for (std::size_t i = 0; i < n; ++i) {
+            const int tag = particles.tag[i];
+            const int j = (tag >= 0 && static_cast<std::size_t>(tag) < slotOfTag_.size()) ? slotOfTag_[tag] : -1;
+            if (j < 0 || static_cast<std::size_t>(j) >= n || tags_[j] != tag)
+                throw ClosureError("PerParticleGasField: particle id " + std::to_string(tag) +
+                                   " was not filled (refill after the DEM particles change)");
+            for (int d = 0; d < 3; ++d) {
+                u[3 * i + d] = velocity_[3 * j + d];
+                g[3 * i + d] = pressureGradient_[3 * j + d];
+            }
+            e[i] = voidFraction_[j];
+            density[i] = gasDensity_[j];
+            viscosity[i] = gasViscosity_[j];
+            species[i] = speciesSolidsFraction_[j];
+            sauter[i] = sauterDiameter_[j];
+        }
+        return view(u, g, e, density, viscosity, species, sauter);
     }
     std::string describe() const override { return "per-particle arrays"; }
 
 private:
+    GasFieldView view(const double* u, const double* g, const double* e, const double* rho, const double* mu,
+                      const double* species, const double* sauter) const {
+        GasFieldView v;
+        v.velocity = {u, 3};
+        v.voidFraction = {e, 1};
+        v.pressureGradient = {g, 3};
+        v.gasDensity = {rho, 1};
+        v.gasViscosity = {mu, 1};
+        if (hasSpecies_) v.speciesSolidsFraction = {species, 1};
+        if (hasSauter_) v.sauterDiameter = {sauter, 1};
+        return v;
+    }
+
     std::size_t count_ = 0, capacity_ = 0;
     bool hasSpecies_ = false, hasSauter_ = false;
+    std::vector<int> tags_, slotOfTag_;
+    std::vector<double> reorder_;
     std::vector<double> velocity_, pressureGradient_, voidFraction_, gasDensity_, gasViscosity_,
         speciesSolidsFraction_, sauterDiameter_;
 };

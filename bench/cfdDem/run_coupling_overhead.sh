@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Coupling overhead of denseDemFoam: the 20,000-particle pseudo-2D bed of the thesis Ch2 (0.15 x 0.40 x
+# 0.01 m, 45 x 120 x 1 cells, U = 1.2 m/s), 0.05 s coupled (500 flow steps of 1e-4 s, 40 DEM steps of
+# 2.5e-6 s each), against the same particles and 20,000 DEM steps in pure DEM with a frozen uniform gas
+# (denseLiggghts + fix drag/dense). Both serial, in one script. Target: coupled <= 1.3x pure DEM.
+# Usage: bench/cfdDem/run_coupling_overhead.sh   (after ./Allwmake; results in docs/benchmarks.md)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+. "$root/tools/setup/environment.sh"
+work="$root/build/bench-coupling"
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+cp -r "$here/bubblingBed" . && cp "$here/in.frozenGas" .
+packing="$root/build/bench-contact/packing.data"
+if [ ! -f "$packing" ]; then
+  mkdir -p "$root/build/bench-contact" && (cd "$root/build/bench-contact" && cp "$root/bench/liggghts/in.packing" . &&
+    echo "settling the packing (60,000 steps, about 1.5 min) ..." && denseLiggghts -in in.packing -log none -screen none)
+fi
+cp "$packing" bubblingBed/packing.data && cp "$packing" packing.data
+(cd bubblingBed && blockMesh > log.blockMesh 2>&1)
+t0=$(date +%s.%N)
+(cd bubblingBed && denseDemFoam > log.denseDemFoam 2>&1)
+t1=$(date +%s.%N)
+denseLiggghts -in in.frozenGas -log none -screen none   # read_data packing.data from this directory
+t2=$(date +%s.%N)
+split=$(grep '^DEM:' bubblingBed/log.denseDemFoam | tail -1 | sed 's/.*time //')
+awk -v a="$t0" -v b="$t1" -v c="$t2" 'BEGIN{
+  printf "coupled (denseDemFoam) %.1f s, pure DEM with frozen gas %.1f s, ratio %.3f\n", b - a, c - b, (b - a) / (c - b) }'
+echo "coupled run split: $split"
