@@ -15,3 +15,6 @@ set_tests_properties(denseDemFoam.badInputs PROPERTIES LABELS "foam;cfdDem;badIn
 add_test(NAME denseDemFoam.umfRamp COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_umf_ramp.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(denseDemFoam.umfRamp PROPERTIES LABELS "foam;cfdDem;solver;long"
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 900)
+add_test(NAME denseDemFoam.restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(denseDemFoam.restart PROPERTIES LABELS "foam;cfdDem;solver"
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600)
