@@ -26,3 +26,5 @@ add_subdirectory(foamModels)
 
 # denseDemFoam cases.
 add_subdirectory(denseDemFoam)
+
+add_subdirectory(denseTfmFoam)

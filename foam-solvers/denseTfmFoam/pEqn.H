@@ -7,11 +7,11 @@
 //     X1 = A1 flux(H1/A1) + alpha1 rho_s ddtCorr1 + alphaW1 rho_s g.Sf - snGrad(Ps)|Sf|
 //     X2 = A2 flux(H2/A2) + alpha2 rho_g ddtCorr2 + alphaW2 rho_g g.Sf
 // (alphaW: the force weights below; alpha_f in the continuity sum: linear).
-// ddtCorr_k = (phi_k^old - flux(U_k^old))/dt with coupling coefficient 1:
-// the old-time momentum is the face flux itself (U_k is reconstructed from
-// phi_k), so a steady state is an exact face-force balance.  v1912's
-// fvc::ddtCorr scales it by 1 - |phi - flux(U)|/|phi|, which near a free
-// surface leaves rho alpha (flux(U) - phi)/dt as a spurious face force.
+// ddtCorr_k is v1912's fvc::ddtCorr(U_k, phi_k) (coefficient
+// 1 - |phi - flux(U)|/|phi|).  Known defect (docs/tfm.md): near a free
+// surface it leaves rho alpha (1 - c)(flux(U) - phi)/dt as a small spurious
+// face force, so a settled bed creeps at ~1e-4 m/s; coefficient 1 (pure
+// face momentum) removed the creep but went unstable in the freeboard.
 // The 2x2 system is solved exactly for (phi1, phi2) (det = A1 A2 - beta^2
 // = a1 a2 + beta (a1 + a2) > 0), so the drag is fully implicit and the time
 // step is not limited by the drag relaxation time:
@@ -23,7 +23,6 @@
     const surfaceScalarField alpha1f("alpha1f", fvc::interpolate(alpha1));
     const surfaceScalarField alpha2f("alpha2f", 1.0 - alpha1f);
     const surfaceScalarField ghf("ghf", g & mesh.Sf());
-    const dimensionedScalar rDeltaT("rDeltaT", dimless/dimTime, 1.0/runTime.deltaTValue());
 
     // Face weights of the phase forces (gravity, -alpha grad p): the solids
     // fraction of the cell ABOVE the face (upwind with respect to -g), so
@@ -67,7 +66,7 @@
     (
         "X1",
         A1f*fvc::flux(HbyA1)
-      + fvc::interpolate(rhoS*alphaEff1)*rDeltaT*(phi1.oldTime() - fvc::flux(U1.oldTime()))
+      + fvc::interpolate(rhoS*alphaEff1)*fvc::ddtCorr(U1, phi1)
       + alphaW1f*rhoS*ghf
       - fvc::snGrad(Ps)*mesh.magSf()
     );
@@ -75,7 +74,7 @@
     (
         "X2",
         A2f*fvc::flux(HbyA2)
-      + fvc::interpolate(rhoG*alpha2)*rDeltaT*(phi2.oldTime() - fvc::flux(U2.oldTime()))
+      + fvc::interpolate(rhoG*alpha2)*fvc::ddtCorr(U2, phi2)
       + alphaW2f*rhoG*ghf
     );
 

@@ -1,0 +1,32 @@
+"""Minimal reader of ASCII OpenFOAM internal fields (uniform or nonuniform scalar/vector lists)."""
+import re
+
+
+def read_internal(path, ncells=None):
+    text = open(path).read()
+    m = re.search(r'internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(', text)
+    if m is None:
+        u = re.search(r'internalField\s+uniform\s+([^;]+);', text).group(1).strip()
+        if u.startswith('('):
+            v = tuple(float(x) for x in u.strip('()').split())
+        else:
+            v = float(u)
+        return [v] * (ncells or 1)
+    n = int(m.group(2))
+    body = text[m.end():]
+    if m.group(1) == 'scalar':
+        vals = [float(x) for x in body.split(')')[0].split()]
+    else:
+        vals = [tuple(float(x) for x in v.split()) for v in re.findall(r'\(([^()]*)\)', body)[:n]]
+    assert len(vals) == n, (path, len(vals), n)
+    return vals
+
+
+def log_values(log, key):
+    """Every float after `key` in the solver log, in order."""
+    out = []
+    for line in open(log):
+        i = line.find(key)
+        if i >= 0:
+            out.append(float(line[i + len(key):].split()[0]))
+    return out
