@@ -46,7 +46,8 @@ Foam::foamMeshView::foamMeshView(const fvMesh& mesh)
     if (n > 0)
     {
         scalar minV = gMin(mesh.V()), maxV = gMax(mesh.V());
-        bool ok = (maxV - minV) <= 1e-9*maxV;
+        // blockMesh writes points with writePrecision digits: volumes agree to ~1e-8, not round-off.
+        bool ok = (maxV - minV) <= 1e-6*maxV;
         label total = 1;
         for (direction d = 0; d < 3 && ok; ++d)
         {
