@@ -154,21 +154,8 @@ void FixWallPseudo2d::applyWalls(bool updateHistory) {
                 s[axis_] = 0.0;  // the plane's tangent space is fixed: no rotation needed
                 if (updateHistory)
                     for (int d = 0; d < 3; ++d) s[d] += vt[d] * dt;
-                const double etaT = dampTangentialPerRootMass_ * rootMass;
-                double ftMag2 = 0.0;
-                for (int d = 0; d < 3; ++d) {
-                    ft[d] = -kt_ * s[d] - etaT * vt[d];  // T1-16
-                    ftMag2 += ft[d] * ft[d];
-                }
-                const double ftMag = std::sqrt(ftMag2), coulomb = friction_ * std::fabs(fn);
-                if (ftMag > coulomb) {  // T1-17, delta_t reset to k_t |delta_t| = mu |F_n|
-                    const double vtMag = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
-                    for (int d = 0; d < 3; ++d) {
-                        const double t = vtMag > 0.0 ? vt[d] / vtMag : -ft[d] / ftMag;
-                        ft[d] = -coulomb * t;
-                        s[d] = coulomb / kt_ * t;
-                    }
-                }
+                // T1-16/T1-17 (closures::contact::tangentialForce).
+                ct::tangentialForce(s, vt, kt_, dampTangentialPerRootMass_ * rootMass, friction_, fn, ft);
                 if (updateHistory) deltaT[0] = s[0], deltaT[1] = s[1], deltaT[2] = s[2];
             }
             for (int d = 0; d < 3; ++d) f[i][d] += fn * n[d] + ft[d];

@@ -249,25 +249,14 @@ void PairGranSpringDashpot::compute_force(int eflag, int vflag, int /*addflag*/)
                     }
                     sx += vtx * dt, sy += vty * dt, sz += vtz * dt;
                 }
-                const double kt = kt_[itype][jtype];
-                const double etaT = dampTangentialPerRootMass_[itype][jtype] * rootMass;
-                // T1-16 (sticking): F_t = -k_t delta_t - eta_t v_t.
-                ftx = -kt * sx - etaT * vtx, fty = -kt * sy - etaT * vty, ftz = -kt * sz - etaT * vtz;
-                const double ft = std::sqrt(ftx * ftx + fty * fty + ftz * ftz);
-                const double coulomb = mu * std::fabs(fnScalar);
-                if (ft > coulomb) {
-                    // T1-17 (sliding): F_t = -mu |F_n| t_ab along the sliding velocity; delta_t reset so that
-                    // k_t |delta_t| = mu |F_n| (models.md §2.4 notes).
-                    const double vt = std::sqrt(vtx * vtx + vty * vty + vtz * vtz);
-                    double tx, ty, tz;
-                    if (vt > 0.0) {
-                        tx = vtx / vt, ty = vty / vt, tz = vtz / vt;
-                    } else {
-                        tx = -ftx / ft, ty = -fty / ft, tz = -ftz / ft;
-                    }
-                    ftx = -coulomb * tx, fty = -coulomb * ty, ftz = -coulomb * tz;
-                    sx = coulomb / kt * tx, sy = coulomb / kt * ty, sz = coulomb / kt * tz;
-                }
+                // T1-16/T1-17 (closures::contact::tangentialForce).
+                double s3[3] = {sx, sy, sz};
+                const double vt3[3] = {vtx, vty, vtz};
+                double ft3[3];
+                ct::tangentialForce(s3, vt3, kt_[itype][jtype], dampTangentialPerRootMass_[itype][jtype] * rootMass,
+                                    mu, fnScalar, ft3);
+                ftx = ft3[0], fty = ft3[1], ftz = ft3[2];
+                sx = s3[0], sy = s3[1], sz = s3[2];
                 if (updateHistory) deltaT[0] = sx, deltaT[1] = sy, deltaT[2] = sz;
                 fx += ftx, fy += fty, fz += ftz;
             }

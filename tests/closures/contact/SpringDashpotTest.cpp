@@ -109,3 +109,21 @@ TEST(ClosuresContact, BadInputNamesArgumentAndRange) {
     }
     EXPECT_THROW(reducedMass(0.0, 1.0), ClosureError);
 }
+
+// T1-16 / T1-17 by hand: sticking below the Coulomb limit, sliding above it with the reset displacement.
+TEST(ClosuresContact, TangentialForceStickingAndSliding) {
+    double s[3] = {1e-6, 0.0, 0.0};
+    const double vt[3] = {0.0, 0.01, 0.0};
+    double ft[3];
+    // k_t |s| = 2.891e-3 N, eta_t v_t = 2.858e-4 N; |F_t| = 2.905e-3 < mu |F_n| = 0.1 * 0.05 N: sticking.
+    EXPECT_FALSE(denseBed::closures::contact::tangentialForce(s, vt, 2891.4, 2.858e-2, 0.1, -0.05, ft));
+    EXPECT_DOUBLE_EQ(ft[0], -2891.4e-6);
+    EXPECT_DOUBLE_EQ(ft[1], -2.858e-4);
+    EXPECT_DOUBLE_EQ(s[0], 1e-6);
+    // mu |F_n| = 0.1 * 0.01 = 1e-3 N < |F_t|: sliding along -v_t, k_t |s| reset to 1e-3 N.
+    EXPECT_TRUE(denseBed::closures::contact::tangentialForce(s, vt, 2891.4, 2.858e-2, 0.1, 0.01, ft));
+    EXPECT_NEAR(ft[0], 0.0, 1e-18);
+    EXPECT_NEAR(ft[1], -1e-3, 1e-15);
+    EXPECT_NEAR(s[1] * 2891.4, 1e-3, 1e-15);
+    EXPECT_NEAR(s[0], 0.0, 1e-18);
+}

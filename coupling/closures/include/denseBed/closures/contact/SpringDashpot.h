@@ -3,6 +3,8 @@
 // (Cundall & Strack 1979 in the form of van der Hoef et al. 2006; models.md §2.4, §2.6).
 // A wall is a partner of infinite mass: use reducedMassWithWall.
 
+#include <cmath>
+
 namespace denseBed::closures::contact {
 
 // T1-5: m_ab = (1/m_a + 1/m_b)^-1.
@@ -26,6 +28,30 @@ double recommendedTimeStep(double contactTime, double stepsPerContact = 20.0);
 // Largest overlap of a head-on collision at approach speed v: v sqrt(m_ab/k_n) exp(...) bound, taken
 // as the undamped amplitude v sqrt(m_ab/k_n) (an upper bound for e_n <= 1) [m].
 double maximumOverlap(double normalStiffness, double reducedMass, double approachSpeed);
+
+// T1-16 / T1-17: tangential force on a (the contact's first partner) from the tangential spring, dashpot
+// and Coulomb slider. deltaT is the tangential displacement, already advanced by v_t dt and kept in the
+// tangent plane; vt the tangential contact-point velocity. Sticking: F_t = -k_t delta_t - eta_t v_t. Sliding
+// (|F_t| > mu |F_n|): F_t = -mu |F_n| t along the sliding velocity, and delta_t is reset so that
+// k_t |delta_t| = mu |F_n| (models.md §2.4 notes). Returns true when sliding.
+inline bool tangentialForce(double deltaT[3], const double vt[3], double kt, double etaT, double mu,
+                            double normalForce, double ft[3]) {
+    double ft2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+        ft[d] = -kt * deltaT[d] - etaT * vt[d];
+        ft2 += ft[d] * ft[d];
+    }
+    const double ftMag = std::sqrt(ft2), coulomb = mu * std::fabs(normalForce);
+    if (ftMag <= coulomb) return false;
+    const double vtMag = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+    double t[3];
+    for (int d = 0; d < 3; ++d) t[d] = vtMag > 0.0 ? vt[d] / vtMag : -ft[d] / ftMag;
+    for (int d = 0; d < 3; ++d) {
+        ft[d] = -coulomb * t[d];
+        deltaT[d] = coulomb / kt * t[d];
+    }
+    return true;
+}
 
 // Everything the DEM needs for one pair (or particle-wall) of materials, derived once.
 struct SpringDashpotParameters {
