@@ -64,7 +64,7 @@ FixWallPseudo2d::FixWallPseudo2d(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
 
     ntypes_ = atom->ntypes;
     vector_flag = 1;
-    size_vector = 3 * ntypes_ + 1;
+    size_vector = 3 * ntypes_ + 3;  // friction per type, contact count, normal load of the lo and hi walls
     global_freq = 1;
     extvector = 1;
     memory->create(localFriction_, size_vector, "wall/pseudo2d:localFriction");
@@ -166,6 +166,8 @@ void FixWallPseudo2d::applyWalls(bool updateHistory) {
             double* sum = &localFriction_[3 * (type[i] - 1)];
             sum[0] += ft[0], sum[1] += ft[1], sum[2] += ft[2];
             localFriction_[3 * ntypes_] += 1.0;
+            // Normal load the wall carries (force of the particles on the wall, positive when pressed).
+            localFriction_[3 * ntypes_ + 1 + wall] += -fn;
         }
     }
 }

@@ -5,8 +5,9 @@
 //
 //   fix ID group wall/pseudo2d axis z lo 0.0 hi 0.015 kn 9000 en 0.97 et 0.33 friction 0.1
 //
-// Output (global vector, 3 * ntypes + 1): the summed tangential (friction) force of the walls on
-// each atom type, (Fx, Fy, Fz) for type 1, then type 2, ..., and the number of wall contacts last.
+// Output (global vector, 3 * ntypes + 3): the summed tangential (friction) force of the walls on
+// each atom type, (Fx, Fy, Fz) for type 1, then type 2, ...; then the number of wall contacts; then the
+// normal load carried by the lo wall and by the hi wall [N] (what the particles press on them).
 // Per-atom tangential history (6 values) is kept in fix property/atom "wallHistory_ID" (restart on).
 #include "denseBed/closures/contact/SpringDashpot.h"
 #include "fix.h"

@@ -7,6 +7,9 @@
 #    area. The issue's target is 2%; measured -6.5% (the 20-diameter-wide column slugs, and collapsing
 #    plugs land on the distributor wall, which then carries part of the weight). Until that is understood
 #    this script fails only beyond 10%, and says so;
+#  - the vertical momentum balance of the bed over the hold must close within 2%: pressure drop from the
+#    inlet face (the pressure the discrete gas momentum balance uses) + (load on the floor wall + load on
+#    the lid) / area = bed weight per area;
 #  - U_mf, where the packed-bed branch (Ergun form a U + b U^2 fitted below 0.7 of the weight) meets
 #    the plateau, must be within 10% of Ergun's 1.23 m/s (eps_mf = 0.40; the thesis rounds it to 1.25).
 # Writes the (U, dP) series to umf_ramp.csv in the directory given as the second argument, if any.
@@ -25,7 +28,11 @@ cd "$work/case"
 blockMesh > log.blockMesh 2>&1
 "$bin/denseDemFoam" > log.denseDemFoam 2>&1 || { tail -20 log.denseDemFoam; echo FAIL; exit 1; }
 mass=$(awk '/^BED /{print $5}' log.liggghts)
-awk -v mass="$mass" -v out="$out" '
+# Mean wall load over the hold: DEM time runs 0.25 s (the settling) ahead of the gas time.
+walls=$(awk '!/^#/ && NF == 3 && $1 >= 0.25 + 0.8 { s += $2 + $3; n++ } END { printf "%.10g", s / n }' wallLoad.dat)
+face=$(awk '!/^#/ && NF >= 2 && $1 >= 0.8 { s += $2 - 1.2 * 9.81 * 0.15; n++ } END { printf "%.10g", s / n }' \
+       postProcessing/inletPressure/0/surfaceFieldValue.dat)
+awk -v mass="$mass" -v walls="$walls" -v face="$face" -v out="$out" '
   !/^#/ && NF >= 21 {
     p1 = 0; p2 = 0; for (k = 2; k <= 11; k++) { p1 += $k; p2 += $(k + 10) }; p1 /= 10; p2 /= 10
     t = $1; U = t < 0.7 ? 2 * t : 1.4; dp = 1.5 * p1 - 0.5 * p2 - 1.2 * 9.81 * 0.15   # minus the gas head
@@ -42,7 +49,9 @@ awk -v mass="$mass" -v out="$out" '
     det = s11 * s22 - s12^2; a = (r1 * s22 - r2 * s12) / det; b = (s11 * r2 - s12 * r1) / det
     umf = (-a + sqrt(a^2 + 4 * b * plateau)) / (2 * b)
     ep = (plateau - W) / W; eu = (umf - 1.228) / 1.228
+    wallShare = walls / (0.05 * 0.015); eb = (face + wallShare - W) / W
     printf "bed weight / area %.2f Pa, plateau %.2f Pa (%+.2f%%); packed branch dP = %.1f U + %.1f U^2; U_mf %.3f m/s (Ergun 1.228, %+.1f%%)\n", W, plateau, 100 * ep, a, b, umf, 100 * eu
+    printf "walls carry %.2f Pa of the weight; inlet-face pressure drop %.2f Pa + wall load = %.2f Pa (%+.2f%% of the weight)\n", wallShare, face, face + wallShare, 100 * eb
     if (ep > 0.02 || ep < -0.02) printf "NOTE: plateau outside the 2%% target of the issue\n"
-    if (ep > 0.10 || ep < -0.10 || eu > 0.10 || eu < -0.10) { print "FAIL"; exit 1 }
+    if (ep > 0.10 || ep < -0.10 || eb > 0.02 || eb < -0.02 || eu > 0.10 || eu < -0.10) { print "FAIL"; exit 1 }
     print "PASS" }' postProcessing/bottomRows/0/p

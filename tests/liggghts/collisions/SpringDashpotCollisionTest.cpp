@@ -6,6 +6,9 @@
 #include "denseBed/closures/contact/SpringDashpot.h"
 #include "support/LiggghtsFixture.h"
 
+#include "fix.h"
+#include "modify.h"
+
 namespace ct = denseBed::closures::contact;
 using denseBed::test::LiggghtsFixture;
 
@@ -156,4 +159,18 @@ TEST_F(SpringDashpotCollision, SphereSlidingOnWallDeceleratesAtMuG) {
     cmd("run 3000 pre no post no");  // 3 ms of sliding: slip lasts 2 v0 / (7 mu g) ~ 19 ms
     const double decel = (v0 - v(1)[0]) / (3000 * dt);
     EXPECT_NEAR(decel, mu * g, 0.01 * mu * g);
+}
+
+// The wall fix reports the load each wall carries: a sphere at rest on the floor presses it with m g.
+TEST_F(SpringDashpotCollision, WallReportsTheLoadOfARestingSphere) {
+    const double dt = 1e-6, g = 9.81;
+    granularBox(0.01, 1, kn, 0.5, 0.33, 0.1, dt);
+    addSphere(1, 0, 0, -0.002 + 0.5 * d, d, rho, 0, 0, 0);
+    cmds({"fix integr all nve/sphere", "fix grav all gravity 9.81 vector 0 0 -1",
+          "fix walls all wall/pseudo2d axis z lo -0.002 hi 0.002 kn 9000 en 0.5 et 0.33 friction 0.1",
+          "run 20000"});  // e_n = 0.5: the bounce decays within a few contact times
+    auto* fix = lmp->modify->fix[lmp->modify->find_fix("walls")];
+    EXPECT_NEAR(fix->compute_vector(4), sphereMass() * g, 1e-6 * sphereMass() * g);  // lo wall (f_walls[5])
+    EXPECT_DOUBLE_EQ(fix->compute_vector(5), 0.0);                                    // hi wall (f_walls[6])
+    EXPECT_DOUBLE_EQ(fix->compute_vector(3), 1.0);                                    // one contact
 }
