@@ -4,9 +4,10 @@
 # then held until 1.5 s. The pressure at the distributor is extrapolated from the mean pressures of the
 # two lowest cell rows (the inlet face value misses the pressure drop over half a cell of bed).
 #  - the time-averaged pressure drop over the hold (t = 0.8 .. 1.5 s) is compared with the bed weight per
-#    area. The target is 2%; measured -6.5% (the 20-diameter-wide column slugs, and collapsing
-#    plugs land on the distributor wall, which then carries part of the weight). Until that is understood
-#    this script fails only beyond 10%, and says so;
+#    area. The target is 2%; measured -6.5% (extrapolated to the distributor) / -12.9% (inlet face):
+#    in this 20-diameter-wide slugging column the floor wall carries 12.7% of the weight (measured with
+#    fix wall/pseudo2d's load output), so the script reports the plateau, fails only beyond 10%, and checks
+#    the momentum balance below instead;
 #  - the vertical momentum balance of the bed over the hold must close within 2%: pressure drop from the
 #    inlet face (the pressure the discrete gas momentum balance uses) + (load on the floor wall + load on
 #    the lid) / area = bed weight per area;
