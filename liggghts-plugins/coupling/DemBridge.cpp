@@ -104,6 +104,5 @@ const double* DemBridge::velocities() const { return lmp_->atom->nlocal ? lmp_->
 const double* DemBridge::radii() const { return lmp_->atom->radius; }
 const int* DemBridge::tags() const { return lmp_->atom->tag; }
 const double* DemBridge::dragCoefficients() const { return drag_->dragCoefficient(); }
-const double* DemBridge::dragForces() const { return lmp_->atom->nlocal ? drag_->dragForce()[0] : nullptr; }
 
 }  // namespace denseBed::liggghts

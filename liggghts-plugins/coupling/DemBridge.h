@@ -58,7 +58,6 @@ public:
     const double* radii() const;       // [n] [m]
     const int* tags() const;           // [n] particle ids
     const double* dragCoefficients() const;  // K_a [kg/s] of the last DEM step
-    const double* dragForces() const;        // [n][3] drag of the last DEM step (without -V grad p) [N]
 
     // What the drag fix reads; the coupling fills it (resize(localCount()) first).
     cfdDem::PerParticleGasField& gasField() { return gasField_; }

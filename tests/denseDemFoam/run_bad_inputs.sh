@@ -4,12 +4,7 @@
 # Usage: run_bad_inputs.sh <build/bin>
 set -uo pipefail
 bin=${1:?usage: run_bad_inputs.sh <bin dir>}
-here=$(cd "$(dirname "$0")" && pwd)
-export WM_PROJECT_DIR=/usr/share/openfoam
-export LD_LIBRARY_PATH="$bin/../lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/caseEnvironment.sh"
 failures=0
 # name | file to edit | sed expression | regex the output must contain
 while IFS='|' read -r name file edit expect; do

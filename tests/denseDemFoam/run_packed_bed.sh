@@ -6,12 +6,7 @@
 # Usage: run_packed_bed.sh <build/bin> <U0> [U0 ...]
 set -euo pipefail
 bin=${1:?usage: run_packed_bed.sh <bin dir> <U0>...}; shift
-here=$(cd "$(dirname "$0")" && pwd)
-export WM_PROJECT_DIR=/usr/share/openfoam
-export LD_LIBRARY_PATH="$bin/../lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/caseEnvironment.sh"
 status=0
 for U0 in "$@"; do
   case="$work/U$U0"

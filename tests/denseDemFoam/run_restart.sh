@@ -5,12 +5,7 @@
 # Usage: run_restart.sh <build/bin>
 set -euo pipefail
 bin=${1:?usage: run_restart.sh <bin dir>}
-here=$(cd "$(dirname "$0")" && pwd)
-export WM_PROJECT_DIR=/usr/share/openfoam
-export LD_LIBRARY_PATH="$bin/../lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/caseEnvironment.sh"
 run() { (cd "$1" && "$bin/denseDemFoam" > "log.denseDemFoam.$2" 2>&1) || { tail -20 "$1/log.denseDemFoam.$2"; echo FAIL; exit 1; }; }
 cp -r "$here/restartBubbling" "$work/straight"
 (cd "$work/straight" && blockMesh > log.blockMesh 2>&1)

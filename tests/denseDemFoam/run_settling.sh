@@ -6,12 +6,7 @@
 # Usage: run_settling.sh <build/bin>
 set -euo pipefail
 bin=${1:?usage: run_settling.sh <bin dir>}
-here=$(cd "$(dirname "$0")" && pwd)
-export WM_PROJECT_DIR=/usr/share/openfoam
-export LD_LIBRARY_PATH="$bin/../lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/caseEnvironment.sh"
 cp -r "$here/singleParticleSettling" "$work/case"
 cd "$work/case"
 blockMesh > log.blockMesh 2>&1

@@ -255,12 +255,6 @@ void Foam::cfdDemCoupling::write(const Time& runTime)
 }
 
 
-Foam::label Foam::cfdDemCoupling::particleCount() const
-{
-    return dem_->globalCount();
-}
-
-
 void Foam::cfdDemCoupling::updateMap()
 {
     const double t0 = seconds();

@@ -55,7 +55,6 @@ public:
     explicit foamMeshView(const fvMesh& mesh);
     const denseBed::cfdDem::MeshView& view() const { return view_; }
     int findCell(const double point[3], int hint) const override;
-    bool cartesian() const { return cartesian_; }
 };
 
 
@@ -87,7 +86,6 @@ public:
     scalar gasDensity() const { return gasDensity_; }
     scalar gasViscosity() const { return gasViscosity_; }
     label demStepsPerFlowStep() const { return clock_->demStepsPerFlowStep(); }
-    label particleCount() const;
 
     //- Particles -> cells: void fraction, implicit drag coefficient Ksl = sum w K / V
     //  [kg/m3/s] and the K-weighted particle velocity Us.

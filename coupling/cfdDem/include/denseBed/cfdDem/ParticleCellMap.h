@@ -39,7 +39,6 @@ public:
                 std::size_t outStride) const;
 
     std::size_t count() const { return count_; }
-    int cellOf(std::size_t particle) const { return centreCell_[particle]; }
     // Weights of particle a: cells()[offset(a) .. offset(a+1)), weights() alike.
     std::size_t offset(std::size_t particle) const { return offset_[particle]; }
     const int* cells() const { return cells_.data(); }
