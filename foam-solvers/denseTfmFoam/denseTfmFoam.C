@@ -22,6 +22,8 @@ Description
 #include "upwind.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "tfmModels.H"
+#include "facePartialElimination.H"
+#include "solidsContinuity.H"
 
 int main(int argc, char *argv[])
 {
@@ -43,6 +45,7 @@ int main(int argc, char *argv[])
     const scalar maxDeltaT =
         runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT);
     scalar CoNum = 0;
+    (void)CoNum;
 
     #include "updateClosures.H"
     Ps.write();

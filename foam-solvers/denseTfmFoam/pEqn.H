@@ -25,31 +25,11 @@
     const surfaceScalarField ghf("ghf", g & mesh.Sf());
 
     // Face weights of the phase forces (gravity, -alpha grad p): the solids
-    // fraction of the cell ABOVE the face (upwind with respect to -g), so
-    // that each cell's weight rests on its lower face.  With linear weights a
-    // partly filled surface cell next to an empty one has no discrete
-    // equilibrium (half its weight on a face with no Ps difference) and the
-    // bed never comes to rest.  Faces parallel to g keep linear weights.
-    surfaceScalarField alphaW1f
+    // fraction of the cell above the face (densePhase::gravityForceWeights).
+    const surfaceScalarField alphaW1f
     (
-        "alphaW1f",
-        upwind<scalar>(mesh, ghf).interpolate(alpha1)
+        densePhase::gravityForceWeights(alpha1, alpha1f, ghf, mag(g).value())
     );
-    {
-        const scalar gMag = mag(g).value();
-        scalarField& w = alphaW1f.primitiveFieldRef();
-        forAll(w, facei)
-        {
-            if (mag(ghf[facei]) < 1e-8*gMag*mesh.magSf()[facei])
-            {
-                w[facei] = alpha1f[facei];
-            }
-        }
-        forAll(alphaW1f.boundaryField(), patchi)
-        {
-            alphaW1f.boundaryFieldRef()[patchi] = alpha1f.boundaryField()[patchi];
-        }
-    }
     const surfaceScalarField alphaW2f("alphaW2f", 1.0 - alphaW1f);
     const surfaceScalarField betaf("betaf", fvc::interpolate(beta));
 
@@ -57,8 +37,6 @@
     const volScalarField A2(U2Eqn.A());
     const surfaceScalarField A1f("A1f", fvc::interpolate(A1));
     const surfaceScalarField A2f("A2f", fvc::interpolate(A2));
-    const surfaceScalarField det("det", A1f*A2f - sqr(betaf));
-
     const volVectorField HbyA1("HbyA1", U1Eqn.H()/A1);
     const volVectorField HbyA2("HbyA2", U2Eqn.H()/A2);
 
@@ -78,15 +56,27 @@
       + alphaW2f*rhoG*ghf
     );
 
-    const surfaceScalarField phiStar1("phiStar1", (A2f*X1 + betaf*X2)/det);
-    const surfaceScalarField phiStar2("phiStar2", (A1f*X2 + betaf*X1)/det);
-    const surfaceScalarField D1("D1", (A2f*alphaW1f + betaf*alphaW2f)/det);
-    const surfaceScalarField D2("D2", (A1f*alphaW2f + betaf*alphaW1f)/det);
+    // The 2x2 face system, solved by the phase-system core
+    // (src/densePhaseSystem/facePartialElimination.H).
+    PtrList<surfaceScalarField> phiStarK, DK, selfK;
+    {
+        UPtrList<const surfaceScalarField> Ak(2), Xk(2), Wk(2);
+        Ak.set(0, &A1f); Ak.set(1, &A2f);
+        Xk.set(0, &X1); Xk.set(1, &X2);
+        Wk.set(0, &alphaW1f); Wk.set(1, &alphaW2f);
+        densePhase::faceCoupling coupling(2);
+        coupling.set(0, 1, betaf);
+        densePhase::facePartialElimination(Ak, coupling, Xk, Wk, phiStarK, DK, selfK);
+    }
+    const surfaceScalarField& phiStar1 = phiStarK[0];
+    const surfaceScalarField& phiStar2 = phiStarK[1];
+    const surfaceScalarField& D1 = DK[0];
+    const surfaceScalarField& D2 = DK[1];
     const surfaceScalarField Dmix("Dmix", alpha1f*D1 + alpha2f*D2);
     surfaceScalarField phiStar("phiStar", alpha1f*phiStar1 + alpha2f*phiStar2);
 
     // Solids flux sensitivity to the Ps force, for the implicit alpha correction.
-    rA1Pf = A2f/det;
+    rA1Pf = selfK[0];
 
     // Patches with prescribed phase velocities (walls, inlets): the gas
     // momentum normal to the face sets snGrad(p) (gas hydrostatics plus the

@@ -11,6 +11,8 @@ packages=(
   libeigen3-dev libhdf5-dev libgtest-dev libgmock-dev libbenchmark-dev
   # image I/O of the analysis toolkit's DIA (libpng + libjpeg; libopencv-dev would pull ~170 packages)
   libpng-dev libjpeg-dev
+  # PNG plots of the tutorials and the analysis CLI (python3 + matplotlib, driven by tools/plot)
+  python3 python3-matplotlib
   cmake g++ make dpkg-dev ca-certificates
 )
 

@@ -1,0 +1,219 @@
+/*---------------------------------------------------------------------------*\
+    denseBed: phase-system core shared by denseTfmFoam and denseMfmFoam
+-------------------------------------------------------------------------------
+Description
+    Solids continuity of N solids phases (constant material densities):
+        d(alpha_i)/dt + div(alpha_i phi_i) = 0,
+    solved in three stages (docs/tfm.md, docs/mfm.md):
+    1. an explicit MULES step per phase with the flux of the last pressure
+       solve, bounded to [0, alphaMax] (scheme div(phi.<i>,alpha.<i>));
+    2. the implicit solids-pressure correction per phase: phi_i carries the
+       solids-stress force at the old alpha; its change to the new alpha is
+       made implicit,
+           (a - a*)/dt = laplacian(G_i, a) - laplacian(G_i, a_old),
+       G_i = alpha_i,f S_i,f dP_i/d alpha_i |_f, S_i the face sensitivity of
+       phi_i to a force on phase i alone (facePartialElimination.H).  The
+       correction fluxes are limited face by face (one Zalesak-type pass):
+       no cell loses more of phase i than the MULES step left in it, and the
+       inflow of all phases together never fills a cell past alphaMax;
+    3. alpha_i = alpha_i,old - dt div(alphaPhi_i) from the final fluxes, so
+       that every phase volume is conserved to round-off whatever the
+       linear-solver tolerance.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef densePhase_solidsContinuity_H
+#define densePhase_solidsContinuity_H
+
+#include "fvCFD.H"
+#include "MULES.H"
+
+namespace Foam
+{
+namespace densePhase
+{
+
+//- Stage 1: explicit bounded MULES step of one phase (alpha becomes alpha*)
+inline void explicitSolidsStep
+(
+    volScalarField& alpha,
+    const surfaceScalarField& phi,
+    surfaceScalarField& alphaPhi,
+    const scalarField& alphaMax
+)
+{
+    alphaPhi = fvc::flux(phi, alpha, "div(" + phi.name() + ',' + alpha.name() + ')');
+    MULES::explicitSolve
+    (
+        geometricOneField(),
+        alpha,
+        phi,
+        alphaPhi,
+        zeroField(),
+        zeroField(),
+        alphaMax,
+        scalarField(alpha.mesh().nCells(), 0.0)
+    );
+}
+
+
+//- Stages 2 and 3 for all phases at once.  alphas hold alpha* on entry and
+//  the final fractions on exit; alphaPhis the MULES fluxes on entry and the
+//  final fluxes on exit.  Returns the number of limited faces.
+inline label implicitSolidsPressureCorrection
+(
+    UPtrList<volScalarField>& alphas,
+    UPtrList<surfaceScalarField>& alphaPhis,
+    UPtrList<surfaceScalarField>& Gammas,
+    const scalarField& alphaMax
+)
+{
+    const label N = alphas.size();
+    const fvMesh& mesh = alphas[0].mesh();
+    const scalar dt = mesh.time().deltaTValue();
+    const scalarField& V = mesh.V().field();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+
+    PtrList<surfaceScalarField> corr(N);
+    scalarField totalStar(mesh.nCells(), 0.0);
+    scalarField qInTotal(mesh.nCells(), 0.0);
+    PtrList<scalarField> lOut(N);
+
+    for (label i = 0; i < N; ++i)
+    {
+        volScalarField& alpha = alphas[i];
+        const volScalarField alpha0(alpha.oldTime());
+        surfaceScalarField& Gamma = Gammas[i];
+        // No solids-pressure flux through any patch (cyclics included, so
+        // the matrix and the limited fluxes stay one discretisation).
+        forAll(Gamma.boundaryField(), patchi)
+        {
+            Gamma.boundaryFieldRef()[patchi] = 0;
+        }
+        const word lapName("laplacian(Gamma," + alpha.name() + ')');
+        const scalarField alphaStar(alpha.primitiveField());
+        totalStar += alphaStar;
+
+        fvScalarMatrix alphaEqn
+        (
+            fvm::ddt(alpha) - fvc::ddt(alpha)
+          - fvm::laplacian(Gamma, alpha, lapName)
+          + fvc::laplacian(Gamma, alpha0, lapName)
+        );
+        alphaEqn.solve();
+
+        // The correction flux, from the same discretisation as the matrix.
+        corr.set
+        (
+            i,
+            new surfaceScalarField
+            (
+                "alphaPhiCorr." + alpha.name(),
+                -Gamma*fvc::snGrad(alpha - alpha0, "snGrad(" + alpha.name() + ')')
+               *mesh.magSf()
+            )
+        );
+        const scalarField& F = corr[i].primitiveField();
+        scalarField qOut(mesh.nCells(), 0.0);
+        forAll(F, facei)
+        {
+            const label from = F[facei] > 0 ? own[facei] : nei[facei];
+            const label to = F[facei] > 0 ? nei[facei] : own[facei];
+            qOut[from] += mag(F[facei]);
+            qInTotal[to] += mag(F[facei]);
+        }
+        lOut.set(i, new scalarField(mesh.nCells(), 1.0));
+        forAll(qOut, celli)
+        {
+            if (qOut[celli] > 0)
+            {
+                lOut[i][celli] =
+                    min(1.0, max(alphaStar[celli], 0.0)*V[celli]/(dt*qOut[celli]));
+            }
+        }
+        // Stage 2 leaves alpha at the unlimited solution; stage 3 resets it.
+        alpha.primitiveFieldRef() = alphaStar;
+    }
+
+    scalarField lIn(mesh.nCells(), 1.0);
+    forAll(lIn, celli)
+    {
+        if (qInTotal[celli] > 0)
+        {
+            lIn[celli] =
+                min
+                (
+                    1.0,
+                    max(alphaMax[celli] - totalStar[celli], 0.0)*V[celli]
+                   /(dt*qInTotal[celli])
+                );
+        }
+    }
+
+    label nLimited = 0;
+    for (label i = 0; i < N; ++i)
+    {
+        scalarField& F = corr[i].primitiveFieldRef();
+        forAll(F, facei)
+        {
+            const label from = F[facei] > 0 ? own[facei] : nei[facei];
+            const label to = F[facei] > 0 ? nei[facei] : own[facei];
+            const scalar lambda = min(lOut[i][from], lIn[to]);
+            if (lambda < 1)
+            {
+                ++nLimited;
+                F[facei] *= lambda;
+            }
+        }
+        alphaPhis[i] += corr[i];
+
+        // Final alpha from the final fluxes (alpha* is alpha0 - dt div(MULES flux)).
+        volScalarField& alpha = alphas[i];
+        alpha.primitiveFieldRef() =
+            alpha.oldTime().primitiveField()
+          - dt*fvc::surfaceIntegrate(alphaPhis[i])().primitiveField();
+        alpha.correctBoundaryConditions();
+    }
+    reduce(nLimited, sumOp<label>());
+    return nLimited;
+}
+
+
+//- Phase Courant number 0.5 max_k max_cells sum|phi_k|/V dt, and the
+//  adaptive time step of v1912's setDeltaT.H logic (immediate decrease,
+//  damped increase; controlDict adjustTimeStep, maxCo, maxDeltaT).
+inline scalar phaseCourantNumber
+(
+    const UPtrList<const surfaceScalarField>& phis,
+    Time& runTime,
+    const bool adjustTimeStep,
+    const scalar maxCo,
+    const scalar maxDeltaT
+)
+{
+    const fvMesh& mesh = phis[0].mesh();
+    scalarField sumPhi(mesh.nCells(), 0.0);
+    forAll(phis, k)
+    {
+        sumPhi = max(sumPhi, fvc::surfaceSum(mag(phis[k]))().primitiveField());
+    }
+    const scalar CoNum = 0.5*gMax(sumPhi/mesh.V().field())*runTime.deltaTValue();
+    Info<< "Courant Number max: " << CoNum << endl;
+
+    if (adjustTimeStep)
+    {
+        const scalar maxDeltaTFact = maxCo/(CoNum + SMALL);
+        const scalar deltaTFact = min(min(maxDeltaTFact, 1.0 + 0.1*maxDeltaTFact), 1.2);
+        runTime.setDeltaT(min(deltaTFact*runTime.deltaTValue(), maxDeltaT));
+        Info<< "deltaT = " << runTime.deltaTValue() << endl;
+    }
+    return CoNum;
+}
+
+} // End namespace densePhase
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
