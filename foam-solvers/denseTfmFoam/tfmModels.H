@@ -31,6 +31,7 @@ Description
 
 #include "fvCFD.H"
 #include "closureFields.H"
+#include "frictionalPressure.H"
 
 #include "denseBed/closures/drag/DragLaws.h"
 #include "denseBed/closures/kineticTheory/TwoFluidClosures.h"
@@ -97,7 +98,6 @@ class tfmModels
 public:
 
     enum class thetaModel { algebraic, transport };
-    enum class frictionModel { none, JohnsonJackson };
 
 private:
 
@@ -119,8 +119,7 @@ private:
     scalar residualAlphaKtgf_;
     scalar thetaMax_;
 
-    frictionModel friction_;
-    scalar Fr_, etaF_, pF_, alphaMinF_, deltaF_;
+    autoPtr<densePhase::frictionalPressure> friction_;
 
     mutable denseFoamModels::closureLimiter alphaLimiter_;
     mutable denseFoamModels::closureLimiter thetaLimiter_;
@@ -275,36 +274,7 @@ public:
         residualAlphaKtgf_ = dict_.getOrDefault<scalar>("residualAlphaKtgf", 1e-3);
         thetaMax_ = dict_.getOrDefault<scalar>("thetaMax", 100.0);
 
-        const word frictionName =
-            dict_.getOrDefault<word>("frictionalPressure", "none");
-        if (frictionName == "none")
-        {
-            friction_ = frictionModel::none;
-        }
-        else if (frictionName == "JohnsonJackson")
-        {
-            friction_ = frictionModel::JohnsonJackson;
-            const dictionary& c = dict_.subDict("JohnsonJacksonCoeffs");
-            Fr_ = readPositive<scalar>(c, "Fr");
-            etaF_ = readPositive<scalar>(c, "eta");
-            pF_ = readPositive<scalar>(c, "p");
-            alphaMinF_ = readPositive<scalar>(c, "alphaMinFriction");
-            deltaF_ = c.getOrDefault<scalar>("delta", 1e-3);
-            if (!(alphaMinF_ < maxPacking_))
-            {
-                FatalIOErrorInFunction(c)
-                    << "tfmProperties: JohnsonJacksonCoeffs.alphaMinFriction = "
-                    << alphaMinF_ << " must be below maxPacking = " << maxPacking_
-                    << exit(FatalIOError);
-            }
-        }
-        else
-        {
-            FatalIOErrorInFunction(dict_)
-                << "tfmProperties: frictionalPressure " << frictionName
-                << " is unknown; valid values: none, JohnsonJackson"
-                << exit(FatalIOError);
-        }
+        friction_.reset(new densePhase::frictionalPressure(dict_, "tfmProperties", maxPacking_));
 
         checkHomogeneity();
 
@@ -316,7 +286,7 @@ public:
             << "    granularTemperature " << thetaName << nl
             << "    particles d = " << dp_ << " m, rho = " << rhoS_ << " kg/m3" << nl
             << "    gas rho = " << rhoG_ << " kg/m3, mu = " << muG_ << " Pa s" << nl
-            << "    frictionalPressure " << frictionName << nl << endl;
+            << "    frictionalPressure " << friction_->name() << nl << endl;
     }
 
 
@@ -476,8 +446,8 @@ public:
     }
 
 
-    //- Frictional normal stress (Johnson & Jackson 1987 form) and its
-    //  alpha derivative; zero when frictionalPressure is none.
+    //- Frictional normal stress and its alpha derivative (the phase-system
+    //  core's densePhase::frictionalPressure); zero when it is none.
     void frictionalPressure
     (
         const volScalarField& alpha,
@@ -485,27 +455,9 @@ public:
         volScalarField& dPf
     ) const
     {
-        Pf = dimensionedScalar(Pf.dimensions(), Zero);
-        dPf = dimensionedScalar(dPf.dimensions(), Zero);
-        if (friction_ == frictionModel::none)
-        {
-            return;
-        }
         forAll(alpha, i)
         {
-            const scalar a = alpha[i];
-            if (a > alphaMinF_)
-            {
-                const scalar gap = max(maxPacking_ - a, deltaF_);
-                const scalar num = std::pow(a - alphaMinF_, etaF_);
-                Pf[i] = Fr_*num/std::pow(gap, pF_);
-                dPf[i] =
-                    Fr_*
-                    (
-                        etaF_*std::pow(a - alphaMinF_, etaF_ - 1)/std::pow(gap, pF_)
-                      + (maxPacking_ - a > deltaF_ ? pF_*num/std::pow(gap, pF_ + 1) : 0.0)
-                    );
-            }
+            friction_->evaluate(alpha[i], maxPacking_, Pf[i], dPf[i]);
         }
         Pf.correctBoundaryConditions();
         dPf.correctBoundaryConditions();
