@@ -48,3 +48,4 @@ target_compile_options(denseFoamModels PRIVATE -Wno-unused-parameter)
 # denseDemFoam: CFD-DEM with LIGGGHTS in the same process.
 add_subdirectory(denseDemFoam)
 add_subdirectory(denseTfmFoam)
+add_subdirectory(denseMfmFoam)

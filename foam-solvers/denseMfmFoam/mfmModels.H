@@ -1,0 +1,411 @@
+/*---------------------------------------------------------------------------*\
+    denseBed: denseMfmFoam
+-------------------------------------------------------------------------------
+Class
+    Foam::denseMfm::mfmModels
+
+Description
+    What denseMfmFoam reads from constant/mfmProperties, and every call into
+    the closures library: the N-species MFM constitutive relations
+    (multiFluid::multiFluidClosures, mfm-closures.md), the gas-species drag
+    by name with the local Sauter mean, the radial distribution by name and
+    the maximum packing (fixed, or the shifted Brouwers relation of thesis
+    Eq. 2.48).  No correlation constant of the thesis is written here.
+
+    Out-of-range states are never clipped silently: species fractions
+    scaled into the closures' range are counted (closureLimiter), and a
+    ClosureError becomes a FatalError naming the cell.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef denseMfm_mfmModels_H
+#define denseMfm_mfmModels_H
+
+#include "fvCFD.H"
+#include "closureFields.H"
+#include "frictionalPressure.H"
+
+#include "denseBed/closures/drag/DragLaws.h"
+#include "denseBed/closures/drag/SauterMean.h"
+#include "denseBed/closures/kineticTheory/MaxPacking.h"
+#include "denseBed/closures/kineticTheory/RadialDistributions.h"
+#include "denseBed/closures/multiFluid/MfmConstitutive.h"
+
+#include <cmath>
+
+namespace Foam
+{
+namespace denseMfm
+{
+
+namespace mf = ::denseBed::closures::multiFluid;
+namespace kt = ::denseBed::closures::kineticTheory;
+
+class mfmModels
+{
+public:
+
+    enum class packingModel { fixed, shiftedBrouwers };
+
+private:
+
+    IOdictionary dict_;
+
+    wordList names_;
+    scalarList diameter_;
+    scalarList density_;
+
+    word dragName_;
+    bool noDrag_;
+    ::denseBed::closures::drag::DragLawEntry drag_;
+    kt::RadialDistributionModel rdf_;
+
+    packingModel packing_;
+    scalar maxPacking_;            // fixed value, or eps_max at a 50/50 mixture
+    kt::Brouwers2006Options brouwers_;
+    scalar restitution_;
+    mf::MfmOptions options_;
+
+    scalar rhoG_;
+    scalar muG_;
+    scalar residualAlpha_;
+    scalar residualAlphaKtgf_;
+    scalar thetaMin_;
+
+    autoPtr<densePhase::frictionalPressure> friction_;
+
+    mutable denseFoamModels::closureLimiter alphaLimiter_;
+
+
+    template<class T>
+    T readPositive(const dictionary& d, const word& key) const
+    {
+        const T v = d.get<T>(key);
+        if (!(v > 0))
+        {
+            FatalIOErrorInFunction(d)
+                << "mfmProperties: " << d.dictName() << "." << key << " = "
+                << v << " must be > 0" << exit(FatalIOError);
+        }
+        return v;
+    }
+
+
+public:
+
+    explicit mfmModels(const fvMesh& mesh)
+    :
+        dict_
+        (
+            IOobject
+            (
+                "mfmProperties",
+                mesh.time().constant(),
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE
+            )
+        ),
+        noDrag_(false),
+        drag_{nullptr, nullptr, nullptr},
+        rdf_(kt::defaultRadialDistributionModel()),
+        packing_(packingModel::fixed),
+        alphaLimiter_
+        (
+            "denseMfmFoam closures",
+            "species fractions outside [0, 0.999 maxPacking]: closures evaluated at the nearest bound"
+        )
+    {
+        using namespace ::denseBed::closures;
+
+        // Species, in the order of the species dictionary.
+        const dictionary& sp = dict_.subDict("species");
+        names_ = sp.toc();
+        const label N = names_.size();
+        if (N < 1 || N > mf::maxSpecies)
+        {
+            FatalIOErrorInFunction(sp)
+                << "mfmProperties: species has " << N << " entries; 1 to "
+                << mf::maxSpecies << " species are supported" << exit(FatalIOError);
+        }
+        diameter_.setSize(N);
+        density_.setSize(N);
+        forAll(names_, i)
+        {
+            if (!sp.isDict(names_[i]))
+            {
+                FatalIOErrorInFunction(sp)
+                    << "mfmProperties: species." << names_[i]
+                    << " must be a dictionary { diameter <m>; density <kg/m3>; }"
+                    << exit(FatalIOError);
+            }
+            const dictionary& s = sp.subDict(names_[i]);
+            diameter_[i] = readPositive<scalar>(s, "diameter");
+            density_[i] = readPositive<scalar>(s, "density");
+        }
+
+        dragName_ = dict_.get<word>("dragModel");
+        if (dragName_ == "none")
+        {
+            noDrag_ = true;
+        }
+        else
+        {
+            try
+            {
+                drag_ = drag::findDragLaw(dragName_);
+            }
+            catch (const ::denseBed::ClosureError&)
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "mfmProperties: dragModel " << dragName_
+                    << " is unknown; valid values: " << drag::dragLawNames().c_str()
+                    << ", none" << exit(FatalIOError);
+            }
+        }
+
+        const word rdfName = dict_.get<word>("radialDistribution");
+        try
+        {
+            rdf_ = kt::findRadialDistribution(rdfName);
+        }
+        catch (const ::denseBed::ClosureError&)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "mfmProperties: radialDistribution " << rdfName
+                << " is unknown; valid values: "
+                << kt::radialDistributionNames().c_str() << exit(FatalIOError);
+        }
+
+        // maxPacking 0.60;  or  maxPacking { model shiftedBrouwers; valueAtHalf 0.60; exponents amplitude; skew minus; }
+        if (dict_.isDict("maxPacking"))
+        {
+            const dictionary& mp = dict_.subDict("maxPacking");
+            const word model = mp.get<word>("model");
+            if (model == "fixed")
+            {
+                packing_ = packingModel::fixed;
+                maxPacking_ = mp.get<scalar>("value");
+            }
+            else if (model == "shiftedBrouwers")
+            {
+                packing_ = packingModel::shiftedBrouwers;
+                maxPacking_ = mp.get<scalar>("valueAtHalf");
+                if (N != 2)
+                {
+                    FatalIOErrorInFunction(mp)
+                        << "mfmProperties: maxPacking.model shiftedBrouwers is the binary"
+                        << " relation of thesis Eq. 2.48 and needs 2 species, not " << N
+                        << exit(FatalIOError);
+                }
+                try
+                {
+                    if (mp.found("exponents"))
+                    {
+                        brouwers_.exponentPlacement = kt::brouwersExponentPlacementByName(mp.get<word>("exponents"));
+                    }
+                    if (mp.found("skew"))
+                    {
+                        brouwers_.skewSign = kt::brouwersSkewSignByName(mp.get<word>("skew"));
+                    }
+                }
+                catch (const ::denseBed::ClosureError& err)
+                {
+                    FatalIOErrorInFunction(mp)
+                        << "mfmProperties: maxPacking: " << err.what() << exit(FatalIOError);
+                }
+            }
+            else
+            {
+                FatalIOErrorInFunction(mp)
+                    << "mfmProperties: maxPacking.model " << model
+                    << " is unknown; valid values: fixed, shiftedBrouwers" << exit(FatalIOError);
+            }
+        }
+        else
+        {
+            maxPacking_ = dict_.get<scalar>("maxPacking");
+        }
+        if (!(maxPacking_ > 0 && maxPacking_ < 1))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "mfmProperties: maxPacking = " << maxPacking_
+                << " must lie in (0, 1) (thesis default 0.60)" << exit(FatalIOError);
+        }
+
+        restitution_ = dict_.get<scalar>("restitution");
+        if (!(restitution_ > 0 && restitution_ <= 1))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "mfmProperties: restitution = " << restitution_
+                << " must lie in (0, 1]" << exit(FatalIOError);
+        }
+
+        options_.sonineDiffusion = dict_.getOrDefault<label>("sonineDiffusion", 2);
+        if (options_.sonineDiffusion != 1 && options_.sonineDiffusion != 2)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "mfmProperties: sonineDiffusion = " << options_.sonineDiffusion
+                << " must be 1 (first approximation K(0), no thermal force) or 2"
+                << " (second Sonine term: Schur-corrected friction and thermal force)"
+                << exit(FatalIOError);
+        }
+
+        const dictionary& gas = dict_.subDict("gas");
+        rhoG_ = readPositive<scalar>(gas, "density");
+        muG_ = readPositive<scalar>(gas, "viscosity");
+
+        residualAlpha_ = dict_.getOrDefault<scalar>("residualAlpha", 1e-6);
+        // Thesis (L2867-2877): particle-particle interaction needs 0.01% solids.
+        residualAlphaKtgf_ = dict_.getOrDefault<scalar>("residualAlphaKtgf", 1e-4);
+        // theta floor of the closures [J]: they need theta > 0.
+        thetaMin_ = dict_.getOrDefault<scalar>("thetaMin", 1e-20);
+
+        friction_.reset(new densePhase::frictionalPressure(dict_, "mfmProperties", maxPacking_));
+
+        Info<< "denseMfmFoam models:" << nl << "    " << N << " species:";
+        forAll(names_, i)
+        {
+            Info<< " " << names_[i] << " (d = " << diameter_[i] << " m, rho = "
+                << density_[i] << " kg/m3)";
+        }
+        Info<< nl
+            << "    dragModel          " << dragName_
+            << (noDrag_ ? word(" (no coupling)") : word(word(" (") + drag_.citation + ")")) << nl
+            << "    radialDistribution " << rdf_.name << " (" << rdf_.citation << ")" << nl
+            << "    maxPacking " << (packing_ == packingModel::fixed ? "fixed " : "shiftedBrouwers, at 50/50 ")
+            << maxPacking_ << ", restitution " << restitution_
+            << ", sonineDiffusion " << options_.sonineDiffusion << nl
+            << "    gas rho = " << rhoG_ << " kg/m3, mu = " << muG_ << " Pa s" << nl
+            << "    frictionalPressure " << friction_->name() << nl << endl;
+    }
+
+
+    // Access
+
+        label nSpecies() const { return names_.size(); }
+        const wordList& names() const { return names_; }
+        scalar diameter(label i) const { return diameter_[i]; }
+        scalar density(label i) const { return density_[i]; }
+        scalar particleVolume(label i) const { return constant::mathematical::pi*pow3(diameter_[i])/6; }
+        scalar particleMass(label i) const { return density_[i]*particleVolume(i); }
+        scalar rhoG() const { return rhoG_; }
+        scalar muG() const { return muG_; }
+        scalar residualAlpha() const { return residualAlpha_; }
+        scalar residualAlphaKtgf() const { return residualAlphaKtgf_; }
+        scalar thetaMin() const { return thetaMin_; }
+        bool compositionDependentPacking() const { return packing_ != packingModel::fixed; }
+        const densePhase::frictionalPressure& friction() const { return *friction_; }
+        const denseFoamModels::closureLimiter& limiter() const { return alphaLimiter_; }
+
+
+    //- Maximum packing of a cell from its species fractions; the same value
+    //  goes to g0 (and A_s, the chemical potential) and to the bounds.
+    scalar cellMaxPacking(const scalar* eps) const
+    {
+        if (packing_ == packingModel::fixed)
+        {
+            return maxPacking_;
+        }
+        // Species 0/1 ordered by size: "large" is the larger diameter.
+        const label L = diameter_[1] > diameter_[0] ? 1 : 0;
+        const label S = 1 - L;
+        const scalar total = max(eps[0], 0.0) + max(eps[1], 0.0);
+        const scalar cL = total > 0 ? max(eps[L], 0.0)/total : 0.5;
+        const scalar u = diameter_[L]/diameter_[S];
+        return kt::shiftedBrouwersMaxPacking(cL, u, maxPacking_, brouwers_);
+    }
+
+
+    //- Species fractions the closures see: each >= 0, total <= 0.999 eps_max
+    //  (scaled together), counted when moved.
+    void closureFractions(const scalar* eps, const scalar epsMax, scalar* out, label& nLimited) const
+    {
+        const label N = nSpecies();
+        scalar total = 0;
+        bool moved = false;
+        for (label i = 0; i < N; ++i)
+        {
+            out[i] = eps[i];
+            if (out[i] < 0)
+            {
+                out[i] = 0;
+                moved = true;
+            }
+            total += out[i];
+        }
+        const scalar cap = kt::radialDistributionCapFraction*epsMax;
+        if (total > cap)
+        {
+            for (label i = 0; i < N; ++i)
+            {
+                out[i] *= cap/total;
+            }
+            moved = true;
+        }
+        if (moved)
+        {
+            ++nLimited;
+        }
+    }
+
+
+    //- Closure input of one cell
+    void setInput
+    (
+        mf::MfmInput& in,
+        const scalar* eps,
+        const scalar epsMax,
+        const scalar theta,
+        const scalar divU
+    ) const
+    {
+        const label N = nSpecies();
+        in.numberOfSpecies = N;
+        for (label i = 0; i < N; ++i)
+        {
+            in.diameter[i] = diameter_[i];
+            in.density[i] = density_[i];
+            in.solidsFraction[i] = eps[i];
+        }
+        in.setRestitution(restitution_);
+        in.granularTemperature = max(theta, thetaMin_);
+        in.maxPacking = epsMax;
+        in.radialDistribution = rdf_;
+        in.velocityDivergence = divU;
+        in.options = options_;
+    }
+
+
+    //- Gas-species exchange coefficient beta_i, at max(eps_i, residualAlpha),
+    //  with the local Sauter mean diameter (thesis Eq. 5.4)
+    scalar beta(const label i, const scalar* eps, const scalar slip) const
+    {
+        if (noDrag_)
+        {
+            return 0;
+        }
+        using namespace ::denseBed::closures::drag;
+        const label N = nSpecies();
+        const scalar epsI = max(eps[i], residualAlpha_);
+        scalar phi = 0;
+        for (label j = 0; j < N; ++j)
+        {
+            phi += j == i ? epsI : eps[j];
+        }
+        const scalar dS = N == 1 ? diameter_[0] : sauterMeanDiameter(eps, diameter_.cdata(), N, diameter_[i]);
+        const DragState s = DragState::polydisperse(phi, epsI, slip, diameter_[i], dS, rhoG_, muG_);
+        return drag_.evaluate(s).beta;
+    }
+
+
+    void addLimited(label n) const { alphaLimiter_.add(n); }
+};
+
+
+} // End namespace denseMfm
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
