@@ -2,7 +2,11 @@
 // face forces (-alpha_k grad p, gravity, -x_i grad P and the partner drag
 // and friction, applied on the faces in pEqn.H).  Advective form,
 // alpha_k rho_k DU_k/Dt, with the species inertia floored at residualAlpha.
-// The own-phase drag and friction, (beta_i + sum_j K_ij) U_i, are implicit.
+// The own-phase drag beta_i U_i is implicit here; the solid-solid friction
+// is applied entirely on the faces (pEqn.H): were K_ij in the cell matrix
+// diagonal, the species' A_i would differ by K_ij/alpha_i, the face
+// interpolation of H_i/A_i would then differ between two identical species,
+// and they would drift apart.
 //   species i: partial stress tau_i built from the mixture velocity u_s
 //     (mfm-closures.md §8.4): div(mu_i (grad u_s + grad u_s^T - 2/3 div u_s I))
 //     + grad(lambda_i div u_s), with mu_i grad U_i implicit;
@@ -24,14 +28,6 @@ forAll(Us, i)
     sumBeta += betas[i];
     alphaEffs.set(i, new volScalarField("alphaEff." + s, max(alphas[i], dimensionedScalar("residualAlpha", dimless, residualAlpha))));
 
-    volScalarField Kdiag(betas[i]);
-    for (label j = 0; j < nSpecies; ++j)
-    {
-        if (j != i)
-        {
-            Kdiag += friction[min(i, j)*nSpecies + max(i, j)];
-        }
-    }
 
     tmp<fvVectorMatrix> tEqn
     (
@@ -44,7 +40,7 @@ forAll(Us, i)
       - fvm::laplacian(muI[i], Us[i], "laplacian(mu,U." + s + ')')
       - fvc::div(muI[i]*dev2(T(gradUmix)), "div(stress." + s + ')')
       - fvc::grad(lambdaI[i]*divPhiMix)
-      + fvm::Sp(Kdiag, Us[i])
+      + fvm::Sp(betas[i], Us[i])
       + segregationForce[i]
       - thermalForce[i]*gradLnTheta
     );

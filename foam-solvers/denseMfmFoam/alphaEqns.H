@@ -3,9 +3,12 @@
 // by the phase-system core (src/densePhaseSystem/solidsContinuity.H):
 // an explicit MULES step per species bounded to [0, eps_max], then the
 // implicit solids-pressure correction with
-//     Gamma_i = alpha_i,f S_i,f (x_i dP/d alpha_i)_f
-// (S_i the face sensitivity of phi_i to a force on species i, x_i grad P
-// the share of the normal stress on species i), limited so that no cell
+//     Gamma_i = alpha_s,f R_i,f P'_f,   P' = sum_k w_k dP/d alpha_k,
+// R_i the face response of phi_i to the normal-stress force x_j grad P on
+// all species (facePartialElimination.H), and the change of P taken at the
+// cell's composition (w_k = alpha_k/alpha_s), delta P = P' delta alpha_i/w_i.
+// For N identical species every Gamma_i is the same, so they stay
+// proportional; for N = 1 it is denseTfmFoam's Gamma.  Limited so that no cell
 // loses more of a species than it holds and the inflow of all species
 // never fills a cell past eps_max; the final alpha_i come from the final
 // fluxes, so every species volume is conserved to round-off.
@@ -15,6 +18,28 @@
     {
         densePhase::explicitSolidsStep(alphas[i], phis[i], alphaPhis[i], alphaMaxCells);
     }
+
+    // Total after the MULES step (alpha*), as the TFM's Gamma uses alpha*.
+    alphaS = alphas[0];
+    for (label i = 1; i < nSpecies; ++i)
+    {
+        alphaS += alphas[i];
+    }
+
+    // P' = sum_k w_k dP/d alpha_k at the cell composition.
+    volScalarField pPrimeMix("pPrime.solids", 0*dPdAlpha[0]);
+    forAll(pPrimeMix, c)
+    {
+        const scalar a = alphaS[c];
+        for (label k = 0; k < nSpecies; ++k)
+        {
+            const scalar w = a > 0 ? max(alphas[k][c], 0.0)/a : 1.0/nSpecies;
+            pPrimeMix[c] += w*dPdAlpha[k][c];
+        }
+    }
+    pPrimeMix.correctBoundaryConditions();
+    const surfaceScalarField alphaSf(fvc::interpolate(alphaS));
+    const surfaceScalarField pPrimeMixf(fvc::interpolate(pPrimeMix));
 
     PtrList<surfaceScalarField> Gammas(nSpecies);
     UPtrList<volScalarField> alphaRefs(nSpecies);
@@ -27,8 +52,7 @@
             new surfaceScalarField
             (
                 "Gamma." + speciesNames[i],
-                fvc::interpolate(alphas[i])*selfSensitivity[i]
-               *fvc::interpolate(numberFraction[i]*dPdAlpha[i])
+                alphaSf*selfSensitivity[i]*pPrimeMixf
             )
         );
         alphaRefs.set(i, &alphas[i]);

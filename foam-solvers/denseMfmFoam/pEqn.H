@@ -1,7 +1,8 @@
 // Pressure from the total volume continuity div(sum_k alpha_k,f phi_k) = 0,
 // with the drag and the solid-solid friction partially eliminated on the
 // faces for gas + N species (phase-system core, facePartialElimination.H):
-//     A_i phi_i - beta_i phi_g - sum_j K_ij phi_j = X_i - alphaW_i snGrad(p)|Sf|
+//     (A_i + sum_j K_ij) phi_i - beta_i phi_g - sum_j K_ij phi_j = X_i - alphaW_i snGrad(p)|Sf|
+//     (A_i of the cell matrix holds beta_i, not the friction: UEqns.H)
 //     A_g phi_g - sum_i beta_i phi_i             = X_g - alphaW_g snGrad(p)|Sf|
 //     X_i = A_i flux(H_i/A_i) + alpha_i rho_i ddtCorr_i + alphaW_i rho_i g.Sf
 //           - x_i,f snGrad(p_s + P_f)|Sf|
@@ -87,16 +88,41 @@
         }
     }
 
+    // The friction's own part sum_j K_ij phi_i joins the face diagonal.
+    for (label i = 0; i < nSpecies; ++i)
+    {
+        for (label j = 0; j < nSpecies; ++j)
+        {
+            if (j != i)
+            {
+                Afs[i] += couplingFields[min(i, j)*M + max(i, j)];
+            }
+        }
+    }
+
+    // The solids normal stress acts on the species as x_i grad P: Y_i = x_i,f.
+    PtrList<surfaceScalarField> stressShare(M);
+    for (label i = 0; i < nSpecies; ++i)
+    {
+        stressShare.set(i, new surfaceScalarField("Y." + speciesNames[i], fvc::interpolate(numberFraction[i])));
+    }
+    if (nSpecies == 1)
+    {
+        stressShare[0] = 0*stressShare[0] + 1.0;
+    }
+    stressShare.set(nSpecies, new surfaceScalarField("Y.gas", 0*alphaGf));
+
     PtrList<surfaceScalarField> phiStarK, DK, selfK;
     {
-        UPtrList<const surfaceScalarField> Ak(M), Xk(M), Wk(M);
+        UPtrList<const surfaceScalarField> Ak(M), Xk(M), Wk(M), Yk(M);
         for (label k = 0; k < M; ++k)
         {
             Ak.set(k, &Afs[k]);
             Xk.set(k, &Xs[k]);
             Wk.set(k, &alphaWs[k]);
+            Yk.set(k, &stressShare[k]);
         }
-        densePhase::facePartialElimination(Ak, coupling, Xk, Wk, phiStarK, DK, selfK);
+        densePhase::facePartialElimination(Ak, coupling, Xk, Wk, Yk, phiStarK, DK, selfK);
     }
 
     surfaceScalarField Dmix("Dmix", alphafs[0]*DK[0]);

@@ -60,13 +60,17 @@
     // (src/densePhaseSystem/facePartialElimination.H).
     PtrList<surfaceScalarField> phiStarK, DK, selfK;
     {
-        UPtrList<const surfaceScalarField> Ak(2), Xk(2), Wk(2);
+        // The solids-stress force acts on the solids alone: Y = (1, 0).
+        const surfaceScalarField one("one", 0*alpha1f + 1.0);
+        const surfaceScalarField zero("zero", 0*alpha1f);
+        UPtrList<const surfaceScalarField> Ak(2), Xk(2), Wk(2), Yk(2);
         Ak.set(0, &A1f); Ak.set(1, &A2f);
         Xk.set(0, &X1); Xk.set(1, &X2);
         Wk.set(0, &alphaW1f); Wk.set(1, &alphaW2f);
+        Yk.set(0, &one); Yk.set(1, &zero);
         densePhase::faceCoupling coupling(2);
         coupling.set(0, 1, betaf);
-        densePhase::facePartialElimination(Ak, coupling, Xk, Wk, phiStarK, DK, selfK);
+        densePhase::facePartialElimination(Ak, coupling, Xk, Wk, Yk, phiStarK, DK, selfK);
     }
     const surfaceScalarField& phiStar1 = phiStarK[0];
     const surfaceScalarField& phiStar2 = phiStarK[1];

@@ -19,9 +19,11 @@ Description
 
     and the exchange is fully implicit: the time step is not limited by the
     drag or friction relaxation times (mfm-closures.md §9, "a per-cell
-    (N+1)-phase partial elimination").  selfSensitivity_k = (M^-1)_kk is the
-    face sensitivity of phi_k to a force on phase k alone, used by the
-    implicit solids-pressure correction (solidsContinuity.H).
+    (N+1)-phase partial elimination").  response = M^-1 Y is the face
+    response of the phase fluxes to a unit force distributed over the phases
+    as Y_k (the solids normal stress: Y = 1 on the one solids phase of the
+    TFM, Y_i = x_i on the MFM species), used by the implicit solids-pressure
+    correction (solidsContinuity.H).
 
     M = 2 uses the closed form (det = A1 A2 - C^2); M > 2 an LDLT solve of
     at most 9 x 9 (Eigen, fixed-max storage, no heap allocation per face).
@@ -76,7 +78,7 @@ inline void solveFace
     const Get& at,
     scalar* phiStar,
     scalar* D,
-    scalar* self
+    scalar* resp
 )
 {
     if (M == 2)
@@ -86,19 +88,20 @@ inline void solveFace
         const scalar det = A1*A2 - c*c;
         const scalar X1 = at.X(0), X2 = at.X(1);
         const scalar W1 = at.W(0), W2 = at.W(1);
+        const scalar Y1 = at.Y(0), Y2 = at.Y(1);
         phiStar[0] = (A2*X1 + c*X2)/det;
         phiStar[1] = (A1*X2 + c*X1)/det;
         D[0] = (A2*W1 + c*W2)/det;
         D[1] = (A1*W2 + c*W1)/det;
-        self[0] = A2/det;
-        self[1] = A1/det;
+        resp[0] = (A2*Y1 + c*Y2)/det;
+        resp[1] = (A1*Y2 + c*Y1)/det;
         return;
     }
 
     typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 9, 9> Mat;
     typedef Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 9, 1> Vec;
     Mat m(M, M);
-    Vec rhsX(M), rhsW(M);
+    Vec rhsX(M), rhsW(M), rhsY(M);
     for (label k = 0; k < M; ++k)
     {
         for (label l = 0; l < M; ++l)
@@ -107,38 +110,38 @@ inline void solveFace
         }
         rhsX(k) = at.X(k);
         rhsW(k) = at.W(k);
+        rhsY(k) = at.Y(k);
     }
     const Eigen::LDLT<Mat> ldlt(m);
     const Vec ps = ldlt.solve(rhsX);
     const Vec d = ldlt.solve(rhsW);
-    Vec e(M);
+    const Vec r = ldlt.solve(rhsY);
     for (label k = 0; k < M; ++k)
     {
         phiStar[k] = ps(k);
         D[k] = d(k);
-        e.setZero();
-        e(k) = 1;
-        self[k] = ldlt.solve(e)(k);
+        resp[k] = r(k);
     }
 }
 
 } // End namespace detail
 
 
-//- phiStar, D and selfSensitivity (sized M, allocated here) from A, X, W
+//- phiStar, D and response (sized M, allocated here) from A, X, W, Y
 inline void facePartialElimination
 (
     const UPtrList<const surfaceScalarField>& A,
     const faceCoupling& cpl,
     const UPtrList<const surfaceScalarField>& X,
     const UPtrList<const surfaceScalarField>& W,
+    const UPtrList<const surfaceScalarField>& Y,
     PtrList<surfaceScalarField>& phiStar,
     PtrList<surfaceScalarField>& D,
-    PtrList<surfaceScalarField>& selfSensitivity
+    PtrList<surfaceScalarField>& response
 )
 {
     const label M = cpl.M;
-    if (M < 2 || M > 9 || A.size() != M || X.size() != M || W.size() != M)
+    if (M < 2 || M > 9 || A.size() != M || X.size() != M || W.size() != M || Y.size() != M)
     {
         FatalErrorInFunction
             << "phase system of " << M << " phases (A " << A.size() << ", X "
@@ -147,12 +150,12 @@ inline void facePartialElimination
     }
     phiStar.setSize(M);
     D.setSize(M);
-    selfSensitivity.setSize(M);
+    response.setSize(M);
     for (label k = 0; k < M; ++k)
     {
         phiStar.set(k, new surfaceScalarField("phiStar" + Foam::name(k), X[k]/A[k]));
         D.set(k, new surfaceScalarField("D" + Foam::name(k), W[k]/A[k]));
-        selfSensitivity.set(k, new surfaceScalarField("self" + Foam::name(k), 1.0/A[k]));
+        response.set(k, new surfaceScalarField("response" + Foam::name(k), Y[k]/A[k]));
     }
 
     scalar ps[9], d[9], s[9];
@@ -165,12 +168,14 @@ inline void facePartialElimination
             const faceCoupling& c_;
             const UPtrList<const surfaceScalarField>& X_;
             const UPtrList<const surfaceScalarField>& W_;
+            const UPtrList<const surfaceScalarField>& Y_;
             label f;
             scalar A(label k) const { return A_[k][f]; }
             scalar C(label kl) const { return (*c_.C[kl])[f]; }
             scalar X(label k) const { return X_[k][f]; }
             scalar W(label k) const { return W_[k][f]; }
-        } at{A, cpl, X, W, 0};
+            scalar Y(label k) const { return Y_[k][f]; }
+        } at{A, cpl, X, W, Y, 0};
         const label nFaces = A[0].size();
         for (label f = 0; f < nFaces; ++f)
         {
@@ -180,7 +185,7 @@ inline void facePartialElimination
             {
                 phiStar[k][f] = ps[k];
                 D[k][f] = d[k];
-                selfSensitivity[k][f] = s[k];
+                response[k][f] = s[k];
             }
         }
     }
@@ -194,12 +199,14 @@ inline void facePartialElimination
             const faceCoupling& c_;
             const UPtrList<const surfaceScalarField>& X_;
             const UPtrList<const surfaceScalarField>& W_;
+            const UPtrList<const surfaceScalarField>& Y_;
             label p, f;
             scalar A(label k) const { return A_[k].boundaryField()[p][f]; }
             scalar C(label kl) const { return c_.C[kl]->boundaryField()[p][f]; }
             scalar X(label k) const { return X_[k].boundaryField()[p][f]; }
             scalar W(label k) const { return W_[k].boundaryField()[p][f]; }
-        } at{A, cpl, X, W, patchi, 0};
+            scalar Y(label k) const { return Y_[k].boundaryField()[p][f]; }
+        } at{A, cpl, X, W, Y, patchi, 0};
         const label nFaces = A[0].boundaryField()[patchi].size();
         for (label f = 0; f < nFaces; ++f)
         {
@@ -209,7 +216,7 @@ inline void facePartialElimination
             {
                 phiStar[k].boundaryFieldRef()[patchi][f] = ps[k];
                 D[k].boundaryFieldRef()[patchi][f] = d[k];
-                selfSensitivity[k].boundaryFieldRef()[patchi][f] = s[k];
+                response[k].boundaryFieldRef()[patchi][f] = s[k];
             }
         }
     }
