@@ -28,3 +28,7 @@ add_subdirectory(foamModels)
 add_subdirectory(denseDemFoam)
 
 add_subdirectory(denseTfmFoam)
+add_subdirectory(denseMfmFoam)
+
+# The bad-input table and the kill-during-write test (issue "Reliability").
+add_subdirectory(badInput)

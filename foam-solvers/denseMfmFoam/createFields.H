@@ -74,6 +74,26 @@ forAll(speciesNames, i)
     );
 }
 
+// Initial fractions: each in [0, 1], the total at or below the cell's eps_max.
+{
+    UPtrList<const volScalarField> a(nSpecies);
+    forAll(alphas, i)
+    {
+        a.set(i, &alphas[i]);
+    }
+    scalarField epsMax(mesh.nCells());
+    scalar eps[denseMfm::mf::maxSpecies];
+    forAll(epsMax, c)
+    {
+        for (label i = 0; i < nSpecies; ++i)
+        {
+            eps[i] = alphas[i][c];
+        }
+        epsMax[c] = models.cellMaxPacking(eps);
+    }
+    densePhase::checkSolidsFractions(a, epsMax, "constant/mfmProperties");
+}
+
 // Total solids fraction (written) and gas fraction.
 volScalarField alphaS
 (

@@ -27,6 +27,7 @@ Description
 #include "mfmModels.H"
 #include "facePartialElimination.H"
 #include "solidsContinuity.H"
+#include "checkSolidsFractions.H"
 
 #include "denseBed/closures/segregation/SegregationIndex.h"
 

@@ -62,6 +62,7 @@ private:
 
     packingModel packing_;
     scalar maxPacking_;            // fixed value, or eps_max at a 50/50 mixture
+    scalar packingAnchor_;         // c_L where eps_max is the given value (0.5 or 0)
     kt::Brouwers2006Options brouwers_;
     scalar restitution_;
     mf::MfmOptions options_;
@@ -110,6 +111,7 @@ public:
         drag_{nullptr, nullptr, nullptr},
         rdf_(kt::defaultRadialDistributionModel()),
         packing_(packingModel::fixed),
+        packingAnchor_(0.5),
         alphaLimiter_
         (
             "denseMfmFoam closures",
@@ -177,7 +179,10 @@ public:
                 << kt::radialDistributionNames().c_str() << exit(FatalIOError);
         }
 
-        // maxPacking 0.60;  or  maxPacking { model shiftedBrouwers; valueAtHalf 0.60; exponents amplitude; skew minus; }
+        // maxPacking 0.60;  or  maxPacking { model shiftedBrouwers; valueAtHalf 0.60; } (thesis Eq. 2.48
+        // recipe: the run label is eps_max of a 50/50 cell) or { model shiftedBrouwers; monodisperseValue
+        // 0.60; } (a one-species region has eps_max = 0.60, the fixed value of a TFM run); optional
+        // exponentPlacement amplitude|skew|none and skewSign negative|positive.
         if (dict_.isDict("maxPacking"))
         {
             const dictionary& mp = dict_.subDict("maxPacking");
@@ -190,7 +195,15 @@ public:
             else if (model == "shiftedBrouwers")
             {
                 packing_ = packingModel::shiftedBrouwers;
-                maxPacking_ = mp.get<scalar>("valueAtHalf");
+                if (mp.found("valueAtHalf") == mp.found("monodisperseValue"))
+                {
+                    FatalIOErrorInFunction(mp)
+                        << "mfmProperties: maxPacking (shiftedBrouwers) needs exactly one of"
+                        << " valueAtHalf (eps_max of a 50/50 cell, the thesis label) or"
+                        << " monodisperseValue (eps_max of a one-species cell)" << exit(FatalIOError);
+                }
+                packingAnchor_ = mp.found("valueAtHalf") ? 0.5 : 0.0;
+                maxPacking_ = mp.get<scalar>(packingAnchor_ > 0 ? "valueAtHalf" : "monodisperseValue");
                 if (N != 2)
                 {
                     FatalIOErrorInFunction(mp)
@@ -200,13 +213,14 @@ public:
                 }
                 try
                 {
-                    if (mp.found("exponents"))
+                    if (mp.found("exponentPlacement"))
                     {
-                        brouwers_.exponentPlacement = kt::brouwersExponentPlacementByName(mp.get<word>("exponents"));
+                        brouwers_.exponentPlacement =
+                            kt::brouwersExponentPlacementByName(mp.get<word>("exponentPlacement"));
                     }
-                    if (mp.found("skew"))
+                    if (mp.found("skewSign"))
                     {
-                        brouwers_.skewSign = kt::brouwersSkewSignByName(mp.get<word>("skew"));
+                        brouwers_.skewSign = kt::brouwersSkewSignByName(mp.get<word>("skewSign"));
                     }
                 }
                 catch (const ::denseBed::ClosureError& err)
@@ -273,7 +287,8 @@ public:
             << "    dragModel          " << dragName_
             << (noDrag_ ? word(" (no coupling)") : word(word(" (") + drag_.citation + ")")) << nl
             << "    radialDistribution " << rdf_.name << " (" << rdf_.citation << ")" << nl
-            << "    maxPacking " << (packing_ == packingModel::fixed ? "fixed " : "shiftedBrouwers, at 50/50 ")
+            << "    maxPacking "
+            << (packing_ == packingModel::fixed ? "fixed " : packingAnchor_ > 0 ? "shiftedBrouwers, at 50/50 " : "shiftedBrouwers, monodisperse ")
             << maxPacking_ << ", restitution " << restitution_
             << ", sonineDiffusion " << options_.sonineDiffusion << nl
             << "    gas rho = " << rhoG_ << " kg/m3, mu = " << muG_ << " Pa s" << nl
@@ -313,7 +328,7 @@ public:
         const scalar total = max(eps[0], 0.0) + max(eps[1], 0.0);
         const scalar cL = total > 0 ? max(eps[L], 0.0)/total : 0.5;
         const scalar u = diameter_[L]/diameter_[S];
-        return kt::shiftedBrouwersMaxPacking(cL, u, maxPacking_, brouwers_);
+        return kt::anchoredBrouwersMaxPacking(cL, u, maxPacking_, packingAnchor_, brouwers_);
     }
 
 

@@ -16,6 +16,11 @@ volScalarField alpha1
     mesh
 );
 alpha1.oldTime();
+{
+    UPtrList<const volScalarField> a(1);
+    a.set(0, &alpha1);
+    densePhase::checkSolidsFractions(a, scalarField(mesh.nCells(), alphaMax), "constant/tfmProperties");
+}
 
 volScalarField alpha2
 (
@@ -112,22 +117,44 @@ volScalarField Ps
     dimensionedScalar(dimPressure, Zero),
     zeroGradientFvPatchScalarField::typeName
 );
-// dPs/d alpha at constant theta [Pa] (implicit solids-pressure correction).
+// dPs/d alpha at constant theta [Pa] and the face coefficients of the solids
+// flux sensitivity to grad(Ps) (m^3 s/kg), kept from one step to the next
+// for the implicit solids-pressure correction.  Both are written and read
+// back on restart, so that a resumed run continues the uninterrupted one to
+// round-off (docs/stability.md); a case without them starts from zero.
+const bool resumedState =
+    IOobject("rA1P", runTime.timeName(), mesh).typeHeaderOk<surfaceScalarField>(true)
+ && IOobject("pPrime.solids", runTime.timeName(), mesh).typeHeaderOk<volScalarField>(true);
 volScalarField pPrime
 (
-    IOobject("pPrime.solids", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-    mesh,
-    dimensionedScalar(dimPressure, Zero),
-    zeroGradientFvPatchScalarField::typeName
+    resumedState
+  ? volScalarField
+    (
+        IOobject("pPrime.solids", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+        mesh
+    )
+  : volScalarField
+    (
+        IOobject("pPrime.solids", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+        mesh,
+        dimensionedScalar(dimPressure, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    )
 );
-
-// Face coefficients of the solids flux sensitivity to grad(Ps), kept from
-// the last pressure solve for the implicit alpha correction (m^3 s/kg).
 surfaceScalarField rA1Pf
 (
-    IOobject("rA1P", runTime.timeName(), mesh),
-    mesh,
-    dimensionedScalar(dimVolume*dimTime/dimMass, Zero)
+    resumedState
+  ? surfaceScalarField
+    (
+        IOobject("rA1P", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+        mesh
+    )
+  : surfaceScalarField
+    (
+        IOobject("rA1P", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+        mesh,
+        dimensionedScalar(dimVolume*dimTime/dimMass, Zero)
+    )
 );
 
 // Patches whose fluxes are prescribed by the velocity BCs: p is

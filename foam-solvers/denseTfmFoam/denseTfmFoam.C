@@ -24,6 +24,7 @@ Description
 #include "tfmModels.H"
 #include "facePartialElimination.H"
 #include "solidsContinuity.H"
+#include "checkSolidsFractions.H"
 
 int main(int argc, char *argv[])
 {
@@ -47,7 +48,16 @@ int main(int argc, char *argv[])
     scalar CoNum = 0;
     (void)CoNum;
 
-    #include "updateClosures.H"
+    {
+        // On restart keep the pPrime of the step that wrote the time
+        // directory (the start-up closures would see a later Theta).
+        const volScalarField pPrimeRead("pPrimeRead", pPrime);
+        #include "updateClosures.H"
+        if (resumedState)
+        {
+            pPrime = pPrimeRead;
+        }
+    }
     Ps.write();
 
     Info<< "\nStarting time loop\n" << endl;

@@ -235,11 +235,11 @@ public:
                 << " must lie in (0, 1) (thesis default 0.60)" << exit(FatalIOError);
         }
         restitution_ = dict_.get<scalar>("restitution");
-        if (!(restitution_ >= 0 && restitution_ <= 1))
+        if (!(restitution_ > 0 && restitution_ <= 1))
         {
             FatalIOErrorInFunction(dict_)
                 << "tfmProperties: restitution = " << restitution_
-                << " must lie in [0, 1]" << exit(FatalIOError);
+                << " must lie in (0, 1]" << exit(FatalIOError);
         }
 
         const word thetaName = dict_.get<word>("granularTemperature");

@@ -16,3 +16,7 @@ set_tests_properties(denseTfmFoam.massConservation denseTfmFoam.haffCooling dens
                      denseTfmFoam.staticBed PROPERTIES
                      LABELS "foam;tfm;solver" PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL"
                      TIMEOUT 120)
+# Restart to round-off: run to T, and to T/2 + restart to T (docs/stability.md).
+add_test(NAME denseTfmFoam.restart COMMAND ${_d}/run_restart.sh ${_bin})
+set_tests_properties(denseTfmFoam.restart PROPERTIES LABELS "foam;tfm;solver"
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)

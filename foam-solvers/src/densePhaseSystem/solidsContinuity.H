@@ -124,12 +124,14 @@ inline label implicitSolidsPressureCorrection
             qInTotal[to] += mag(F[facei]);
         }
         lOut.set(i, new scalarField(mesh.nCells(), 1.0));
+        // Divide only where the limit bites: a tiny q would overflow the ratio.
         forAll(qOut, celli)
         {
-            if (qOut[celli] > 0)
+            const scalar room = max(alphaStar[celli], 0.0)*V[celli];
+            const scalar out = dt*qOut[celli];
+            if (out > room)
             {
-                lOut[i][celli] =
-                    min(1.0, max(alphaStar[celli], 0.0)*V[celli]/(dt*qOut[celli]));
+                lOut[i][celli] = room/out;
             }
         }
         // Stage 2 leaves alpha at the unlimited solution; stage 3 resets it.
@@ -139,15 +141,11 @@ inline label implicitSolidsPressureCorrection
     scalarField lIn(mesh.nCells(), 1.0);
     forAll(lIn, celli)
     {
-        if (qInTotal[celli] > 0)
+        const scalar room = max(alphaMax[celli] - totalStar[celli], 0.0)*V[celli];
+        const scalar in = dt*qInTotal[celli];
+        if (in > room)
         {
-            lIn[celli] =
-                min
-                (
-                    1.0,
-                    max(alphaMax[celli] - totalStar[celli], 0.0)*V[celli]
-                   /(dt*qInTotal[celli])
-                );
+            lIn[celli] = room/in;
         }
     }
 

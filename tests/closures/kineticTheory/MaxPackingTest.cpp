@@ -72,6 +72,19 @@ TEST(ClosuresKineticTheoryPacking, ShiftedBrouwersCurve) {
     EXPECT_EQ(largeVolumeFraction(0.0, 0.0), 0.5);
 }
 
+// Anchored at a monodisperse composition: both pure ends give the anchor value (phi_B(0) = phi_B(1) = 0.64);
+// anchored at 0.5 it is the thesis recipe.
+TEST(ClosuresKineticTheoryPacking, AnchoredBrouwersCurve) {
+    EXPECT_NEAR(anchoredBrouwersMaxPacking(0.0, u, 0.60, 0.0), 0.60, 1e-15);
+    EXPECT_NEAR(anchoredBrouwersMaxPacking(1.0, u, 0.60, 0.0), 0.60, 1e-15);
+    // mixed: 0.60 + (0.6761391019346 - 0.64) above the monodisperse value at 50/50
+    EXPECT_NEAR(anchoredBrouwersMaxPacking(0.5, u, 0.60, 0.0), 0.60 + 0.6761391019346 - 0.64, 1e-12);
+    for (double c : {0.0, 0.3, 0.5, 0.9})
+        EXPECT_NEAR(anchoredBrouwersMaxPacking(c, u, 0.62, 0.5), shiftedBrouwersMaxPacking(c, u, 0.62), 1e-15);
+    EXPECT_THROW(anchoredBrouwersMaxPacking(0.5, u, 0.60, 1.5), ClosureError);
+    EXPECT_THROW(anchoredBrouwersMaxPacking(0.5, u, 1.2, 0.0), ClosureError);
+}
+
 TEST(ClosuresKineticTheoryPacking, RejectsBadInput) {
     try {
         brouwers2006MaxPacking(0.5, 3.0);

@@ -91,4 +91,14 @@ double shiftedBrouwersMaxPacking(double largeVolumeFraction, double sizeRatio, d
     return checkedPacking(where, brouwers2006MaxPacking(largeVolumeFraction, sizeRatio, options) + shift);
 }
 
+double anchoredBrouwersMaxPacking(double largeVolumeFraction, double sizeRatio, double valueAtAnchor,
+                                  double anchorLargeFraction, const Brouwers2006Options& options) {
+    constexpr const char* where = "kineticTheory::anchoredBrouwersMaxPacking";
+    if (!(valueAtAnchor > 0.0 && valueAtAnchor < 1.0)) throwOutOfRange(where, "valueAtAnchor", valueAtAnchor, "(0, 1)");
+    if (!(anchorLargeFraction >= 0.0 && anchorLargeFraction <= 1.0))
+        throwOutOfRange(where, "anchorLargeFraction", anchorLargeFraction, "[0, 1]");
+    const double shift = valueAtAnchor - brouwers2006MaxPacking(anchorLargeFraction, sizeRatio, options);
+    return checkedPacking(where, brouwers2006MaxPacking(largeVolumeFraction, sizeRatio, options) + shift);
+}
+
 }  // namespace denseBed::closures::kineticTheory

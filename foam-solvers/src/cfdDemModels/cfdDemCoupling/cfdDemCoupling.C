@@ -184,6 +184,7 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
     }
 
     const fileName script(runTime.path()/dict_.get<fileName>("liggghtsScript"));
+    script_ = script;
     denseBed::liggghts::DragSettings drag;
     drag.law = dict_.getOrDefault<word>("dragModel", "ErgunWenYu");
     try
@@ -219,6 +220,13 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
             Info<< "CFD-DEM coupling: DEM resumed from " << restart << endl;
         }
         dem_->addDrag(drag);
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(dict_) << e.what() << exit(FatalIOError);
+    }
+    try
+    {
         clock_ = std::make_unique<denseBed::cfdDem::CouplingClock>
         (
             runTime.deltaTValue(), dem_->timestep()
@@ -226,7 +234,10 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
     }
     catch (const std::exception& e)
     {
-        FatalIOErrorInFunction(dict_) << e.what() << exit(FatalIOError);
+        // The two steps come from system/controlDict (deltaT) and the LIGGGHTS script (timestep).
+        FatalIOErrorInFunction(runTime.controlDict())
+            << e.what() << nl << "    (deltaT: system/controlDict; the DEM timestep: " << script
+            << ")" << exit(FatalIOError);
     }
     map_ = std::make_unique<denseBed::cfdDem::ParticleCellMap>(meshView_.view(), meshView_, *kernel_);
     cellSum_.resize(4*mesh.nCells());
@@ -250,8 +261,16 @@ void Foam::cfdDemCoupling::write(const Time& runTime)
         return;
     }
     mkDir(runTime.timePath());
-    dem_->writeRestart(runTime.timePath()/"liggghts.restart");
-    dem_->writeParticles(runTime.timePath()/"particles.dump");
+    try
+    {
+        // Each written to a temporary name and renamed when complete (DemBridge).
+        dem_->writeRestart(runTime.timePath()/"liggghts.restart");
+        dem_->writeParticles(runTime.timePath()/"particles.dump");
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
 }
 
 
@@ -264,7 +283,10 @@ void Foam::cfdDemCoupling::updateMap()
     }
     catch (const std::exception& e)
     {
-        FatalErrorInFunction << e.what() << exit(FatalError);
+        FatalErrorInFunction
+            << e.what() << nl << "    (the particles come from the LIGGGHTS script " << script_
+            << " or its restart file; the gas mesh spans " << mesh_.bounds() << ")"
+            << exit(FatalError);
     }
     mapSeconds_ += seconds() - t0;
 }

@@ -62,6 +62,7 @@ class cfdDemCoupling
 {
     const fvMesh& mesh_;
     IOdictionary dict_;
+    fileName script_;  // the LIGGGHTS input script, for messages
     scalar gasDensity_;
     scalar gasViscosity_;
     scalar minVoidFraction_;

@@ -64,4 +64,10 @@ double brouwers2006MaxPacking(double largeVolumeFraction, double sizeRatio, cons
 double shiftedBrouwersMaxPacking(double largeVolumeFraction, double sizeRatio, double maxPackingAtHalf,
                                  const Brouwers2006Options& options = {});
 
+// The same shift through another anchor composition: eps_max,cell = phi_B(c_L) + [value - phi_B(c_anchor)].
+// c_anchor = 0.5 is shiftedBrouwersMaxPacking; c_anchor = 0 (or 1) makes the monodisperse value the given
+// one (phi_B(0) = phi_B(1) = phi_m), so a region of one species has the fixed eps_max of a TFM run.
+double anchoredBrouwersMaxPacking(double largeVolumeFraction, double sizeRatio, double valueAtAnchor,
+                                  double anchorLargeFraction, const Brouwers2006Options& options = {});
+
 }  // namespace denseBed::closures::kineticTheory

@@ -1,0 +1,197 @@
+"""denseMfmFoam case tests (issue 6): run as a user would (blockMesh, setFields, the solver) in a temporary
+directory and check the written fields.  Usage: check_mfm.py <bin dir> <test>, test one of
+  conservation  binary 1.5/2.5 mm bed (50/50, alpha 0.55) released in a closed column, 1000 steps of 1e-4 s:
+                every species volume constant to 1e-10 relative (logged each step and in bedSeries.dat),
+                0 <= alpha_i, total <= eps_max = 0.60, and the bed moved (|U| > 0.05 m/s)
+  identical     two identical 1.5 mm species at 25/75 (alpha 0.075/0.225) settling in a closed column, 500
+                steps: alpha_b = 3 alpha_a and U_a = U_b to round-off (1e-12), and the total equals the N = 1
+                run of the same bed (1e-10)
+  tfm           N = 1 against denseTfmFoam on the same column (alpha 0.30 settling, transported Theta,
+                theta0 = 1e-4 m2/s2, 500 steps): every field within 1e-6 of the field's largest value
+  maxPacking    composition-dependent eps_max (shifted Brouwers, monodisperseValue 0.60): 2.5 mm below,
+                1.5 mm above, one step: eps_max = 0.60 (1e-12) in every one-species cell, above it in mixed cells
+Prints PASS or FAIL."""
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "denseTfmFoam"))
+from foamfield import read_internal, log_values  # noqa: E402
+from mfmcase import make_case, COLUMN  # noqa: E402
+
+RHO = 2526.0
+ENV = dict(os.environ, WM_PROJECT_DIR="/usr/share/openfoam")
+
+
+def mass(d):
+    return RHO * math.pi * d ** 3 / 6
+
+
+def run(case, solver, bindir):
+    for tool in ("blockMesh", "setFields"):
+        subprocess.run([tool], cwd=case, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, check=True)
+    with open(os.path.join(case, "log." + solver), "w") as log:
+        r = subprocess.run([os.path.join(bindir, solver)], cwd=case, env=ENV, stdout=log, stderr=subprocess.STDOUT,
+                           timeout=300)
+    if r.returncode != 0:
+        print(open(os.path.join(case, "log." + solver)).read()[-3000:])
+        print("FAIL: %s exited with %d" % (solver, r.returncode))
+        sys.exit(1)
+    return os.path.join(case, "log." + solver)
+
+
+def flat(v):
+    return [c for e in v for c in (e if isinstance(e, (list, tuple)) else [e])]
+
+
+def test_conservation(bindir, work):
+    case = os.path.join(work, "binary")
+    make_case(case, [("small", 1.5e-3, RHO, 0.275), ("large", 2.5e-3, RHO, 0.275)], bed=(0.05, 0.15),
+              closed=True, end_time=0.1, adjust=False)
+    log = run(case, "denseMfmFoam", bindir)
+    v0 = 0.275 * 0.10 * 0.01 * 0.01
+    ok = True
+    for s in ("small", "large"):
+        vs = log_values(log, "alpha.%s: min " % s) and [float(l.split()[6]) for l in open(log)
+                                                          if l.startswith("alpha.%s: min " % s)]
+        mins = [float(l.split()[2]) for l in open(log) if l.startswith("alpha.%s: min " % s)]
+        dv = max(abs(v - v0) for v in vs) / v0
+        print("%s: %d steps, volume %.6e m3, largest relative change %.3e; min alpha %.3g"
+              % (s, len(vs), v0, dv, min(mins)))
+        ok &= len(vs) >= 1000 and dv < 1e-10 and min(mins) >= -1e-14
+    tot = [float(l.split()[4]) for l in open(log) if l.startswith("alpha.solids: min ")]
+    umax = max(log_values(log, "max|U.species| "))
+    print("total solids fraction at most %.6g (eps_max 0.60); largest |U| %.3g m/s" % (max(tot), umax))
+    series = [l.split() for l in open(os.path.join(case, "postProcessing/denseMfmFoam/0/bedSeries.dat"))
+              if not l.startswith("#")]
+    last = series[-1]
+    print("bedSeries at t = %s: <h> small %s m, large %s m, s = %s" % (last[0], last[1], last[2], last[4]))
+    dvs = max(abs(float(r[k]) - v0) / v0 for r in series for k in (5, 6))
+    print("bedSeries species volumes: largest relative change %.3e" % dvs)
+    ok &= max(tot) <= 0.60 + 1e-12 and umax > 0.05 and dvs < 1e-10
+    return ok
+
+
+def settling_case(case, species, theta_mass):
+    make_case(case, species, bed=(-1, 1), closed=True, end_time=0.05, adjust=False,
+              theta0=theta_mass * 1e-4)
+    cd = os.path.join(case, "system", "controlDict")
+    s = open(cd).read().replace("writePrecision  12;", "writePrecision  17;")
+    open(cd, "w").write(s)
+
+
+def test_identical(bindir, work):
+    m = mass(1.5e-3)
+    two, one = os.path.join(work, "two"), os.path.join(work, "one")
+    settling_case(two, [("a", 1.5e-3, RHO, 0.075), ("b", 1.5e-3, RHO, 0.225)], m)
+    settling_case(one, [("glass", 1.5e-3, RHO, 0.30)], m)
+    run(two, "denseMfmFoam", bindir)
+    run(one, "denseMfmFoam", bindir)
+    t = "0.05"
+    a, b = read_internal(f"{two}/{t}/alpha.a"), read_internal(f"{two}/{t}/alpha.b")
+    ua, ub = flat(read_internal(f"{two}/{t}/U.a")), flat(read_internal(f"{two}/{t}/U.b"))
+    tot, single = read_internal(f"{two}/{t}/alpha.solids"), read_internal(f"{one}/{t}/alpha.glass")
+    da = max(abs(y - 3 * x) for x, y in zip(a, b))
+    du = max(abs(p - q) for p, q in zip(ua, ub))
+    dn = max(abs(x - y) for x, y in zip(tot, single))
+    print("500 steps: max alpha %.4f, max |U| %.4f m/s" % (max(tot), max(abs(v) for v in ua)))
+    print("max |alpha_b - 3 alpha_a| %.3e (limit 1e-12); max |U_a - U_b| %.3e m/s (limit 1e-12)" % (da, du))
+    print("max |alpha_a + alpha_b - alpha(N = 1)| %.3e (limit 1e-10)" % dn)
+    return da < 1e-12 and du < 1e-12 and dn < 1e-10 and max(abs(v) for v in ua) > 0.05
+
+
+def test_tfm(bindir, work):
+    m = mass(1.5e-3)
+    mfm, tfm = os.path.join(work, "mfm"), os.path.join(work, "tfm")
+    settling_case(mfm, [("glass", 1.5e-3, RHO, 0.30)], m)
+    shutil.copytree(COLUMN, tfm)
+    edits = {
+        "system/blockMeshDict": [("outlet    { type patch;", "outlet    { type wall;")],
+        "system/setFieldsDict": [("box (-1 -1 -1) (1 0.10 1); fieldValues ( volScalarFieldValue alpha.solids 0.55 )",
+                                  "box (-1 -1 -1) (1 1 1); fieldValues ( volScalarFieldValue alpha.solids 0.30 )")],
+        "constant/tfmProperties": [("granularTemperature algebraic;", "granularTemperature transport;")],
+        "0/Theta": [("internalField uniform 0;", "internalField uniform 1e-4;")],
+    }
+    for f, subs in edits.items():
+        p = os.path.join(tfm, f)
+        s = open(p).read()
+        for x, y in subs:
+            assert x in s, (f, x)
+            s = s.replace(x, y)
+        open(p, "w").write(s)
+    for f, bc in (("0/p", "fixedFluxPressure; value uniform 0;"), ("0/U.gas", "slip;"), ("0/U.solids", "slip;"),
+                  ("0/alpha.solids", "zeroGradient;")):
+        p = os.path.join(tfm, f)
+        lines = [("    outlet    { type %s }\n" % bc) if l.strip().startswith("outlet ") else l for l in open(p)]
+        open(p, "w").write("".join(lines))
+    cd = os.path.join(tfm, "system", "controlDict")
+    s = "".join(("endTime 0.05;\n" if l.startswith("endTime") else "adjustTimeStep no;\n"
+                 if l.startswith("adjustTimeStep") else "writeInterval 0.05;\n" if l.startswith("writeInterval")
+                 else "writePrecision 17;\n" if l.startswith("writePrecision") else l) for l in open(cd))
+    open(cd, "w").write(s)
+    run(tfm, "denseTfmFoam", bindir)
+    run(mfm, "denseMfmFoam", bindir)
+    ok = True
+    for ft, fm, scale in (("alpha.solids", "alpha.glass", 1), ("U.solids", "U.glass", 1), ("U.gas", "U.gas", 1),
+                          ("p", "p", 1), ("Theta", "Theta", 1 / m)):
+        x, y = flat(read_internal(f"{tfm}/0.05/{ft}")), flat(read_internal(f"{mfm}/0.05/{fm}"))
+        big = max(abs(v) for v in x)
+        d = max(abs(p - q * scale) for p, q in zip(x, y))
+        print("%-13s denseTfmFoam max |value| %.6g, max |TFM - MFM(N=1)| %.3e, relative %.3e (limit 1e-6)"
+              % (ft, big, d, d / big))
+        ok &= d / big < 1e-6 and big > 0
+    return ok
+
+
+def test_max_packing(bindir, work):
+    case = os.path.join(work, "packing")
+    make_case(case, [("small", 1.5e-3, RHO, 0.0), ("large", 2.5e-3, RHO, 0.55)], bed=(0.0, 0.10), closed=True,
+              end_time=1e-4, adjust=False,
+              extra="")
+    props = os.path.join(case, "constant", "mfmProperties")
+    s = open(props).read().replace("maxPacking 0.60;",
+                                   "maxPacking { model shiftedBrouwers; monodisperseValue 0.60; }")
+    open(props, "w").write(s)
+    # small particles in 0.10 .. 0.20 m on top of the large
+    sf = os.path.join(case, "system", "setFieldsDict")
+    s = open(sf).read().replace(
+        "); } );",
+        "); } boxToCell { box (-1 0.10 -1) (1 0.20 1); fieldValues ( volScalarFieldValue alpha.small 0.55 "
+        "volScalarFieldValue alpha.large 0 ); } boxToCell { box (-1 0.095 -1) (1 0.105 1); fieldValues ( "
+        "volScalarFieldValue alpha.small 0.275 volScalarFieldValue alpha.large 0.275 ); } );")
+    open(sf, "w").write(s)
+    cd = os.path.join(case, "system", "controlDict")
+    s = open(cd).read().replace("writePrecision  12;", "writePrecision  17;")
+    open(cd, "w").write(s)
+    run(case, "denseMfmFoam", bindir)
+    t = "0.0001"
+    eps = read_internal(f"{case}/{t}/maxPacking")
+    a_s, a_l = read_internal(f"{case}/{t}/alpha.small"), read_internal(f"{case}/{t}/alpha.large")
+    mono = [e for e, x, y in zip(eps, a_s, a_l) if (x < 1e-12) != (y < 1e-12)]
+    mixed = [e for e, x, y in zip(eps, a_s, a_l) if x > 1e-3 and y > 1e-3]
+    dm = max(abs(e - 0.60) for e in mono)
+    print("%d one-species cells: max |eps_max - 0.60| %.3e (limit 1e-12); %d mixed cells: eps_max %s"
+          % (len(mono), dm, len(mixed), ", ".join("%.5f" % e for e in mixed)))
+    return len(mono) > 20 and dm < 1e-12 and len(mixed) >= 1 and min(mixed) > 0.60 + 1e-3
+
+
+def main():
+    bindir, test = sys.argv[1], sys.argv[2]
+    tests = {"conservation": test_conservation, "identical": test_identical, "tfm": test_tfm,
+             "maxPacking": test_max_packing}
+    work = tempfile.mkdtemp(prefix="mfm-")
+    try:
+        ok = tests[test](bindir, work)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    print("PASS" if ok else "FAIL")
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
