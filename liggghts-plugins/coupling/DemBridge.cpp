@@ -1,7 +1,9 @@
 #include "coupling/DemBridge.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -20,6 +22,8 @@ namespace {
 // LIGGGHTS' Error::all writes to its log and calls exit(1). With the screen off, a user would see the
 // coupled solver stop without a word: while LIGGGHTS runs, an exit handler repeats its error line.
 std::string activeLog;
+std::string activeTask;    // what LIGGGHTS was asked to do, for the exit message
+std::string activeScript;  // the input script that set the DEM up
 bool insideLiggghts = false;
 
 void reportLiggghtsExit() {
@@ -31,14 +35,26 @@ void reportLiggghtsExit() {
             if (std::string(line).rfind("ERROR", 0) == 0) last = line;
         std::fclose(f);
     }
-    std::fprintf(stderr, "\nLIGGGHTS stopped the run: %s(full LIGGGHTS log: %s)\n",
-                 last.empty() ? "no ERROR line in its log " : last.c_str(), activeLog.c_str());
+    std::fprintf(stderr, "\nLIGGGHTS stopped the run: %s(while %s; full LIGGGHTS log: %s)\n",
+                 last.empty() ? "no ERROR line in its log " : last.c_str(), activeTask.c_str(), activeLog.c_str());
 }
 
 struct InsideLiggghts {
-    InsideLiggghts() { insideLiggghts = true; }
+    explicit InsideLiggghts(const std::string& task) {
+        insideLiggghts = true;
+        activeTask = task;
+    }
     ~InsideLiggghts() { insideLiggghts = false; }
 };
+
+// "<dir>/.tmp.<name>": in the same directory (so rename() is atomic) and with the same ending (LIGGGHTS
+// picks formats by the file name's ending: .gz, .bin, .mpiio).
+std::string temporaryName(const std::string& path) {
+    const std::size_t slash = path.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+    const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+    return dir + ".tmp." + name;
+}
 }  // namespace
 
 DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string& log, bool screen,
@@ -46,6 +62,7 @@ DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string
     static const bool handlerRegistered = (std::atexit(reportLiggghtsExit) == 0);
     (void)handlerRegistered;
     activeLog = log;
+    activeScript = script;
     std::FILE* probe = std::fopen(script.c_str(), "r");
     if (!probe) throw std::runtime_error("DEM: cannot open the LIGGGHTS input script '" + script + "'");
     std::fclose(probe);
@@ -55,7 +72,10 @@ DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string
     if (!screen) args.insert(args.end(), {"-screen", "none"});
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
-    InsideLiggghts guard;
+    InsideLiggghts guard("running the LIGGGHTS input script '" + script + "'" +
+                         (restartFile == "none" ? std::string()
+                                                : " to resume from the DEM restart file '" + restartFile +
+                                                      "' (an error reading it: the file is corrupt or truncated)"));
     lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), comm);
     registerStyles(lmp_);
     lmp_->input->file(script.c_str());
@@ -64,8 +84,22 @@ DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string
 DemBridge::~DemBridge() { delete lmp_; }
 
 void DemBridge::command(const std::string& line) {
-    InsideLiggghts guard;
+    InsideLiggghts guard("running the LIGGGHTS command '" + line + "' on the DEM of the input script '" + activeScript + "'");
     lmp_->input->one(line.c_str());
+}
+
+// A file that a kill or a full disk leaves half written would be read back as a valid-looking time
+// directory: LIGGGHTS writes to a temporary name, and the file gets its name only once complete.
+void DemBridge::writeComplete(const std::string& path, const std::string& commandBefore, const std::string& commandAfter) {
+    const std::string tmp = temporaryName(path);
+    command(commandBefore + tmp + commandAfter);
+    int rank = 0;
+    MPI_Comm_rank(lmp_->world, &rank);
+    int failed = 0;
+    if (rank == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) failed = errno;
+    MPI_Bcast(&failed, 1, MPI_INT, 0, lmp_->world);
+    if (failed)
+        throw std::runtime_error("DEM: cannot rename the written '" + tmp + "' to '" + path + "' (" + std::strerror(failed) + ")");
 }
 
 double DemBridge::timestep() const { return lmp_->update->dt; }
@@ -89,12 +123,12 @@ void DemBridge::evolve(int steps) {
     command(line);
 }
 
-void DemBridge::writeRestart(const std::string& path) { command("write_restart " + path); }
+void DemBridge::writeRestart(const std::string& path) { writeComplete(path, "write_restart ", ""); }
 
 void DemBridge::writeParticles(const std::string& path) {
-    command("write_dump all custom " + path +
-            " id type x y z vx vy vz radius modify sort id format "
-            "\"%d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"");
+    writeComplete(path, "write_dump all custom ",
+                  " id type x y z vx vy vz radius modify sort id format "
+                  "\"%d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"");
 }
 
 std::size_t DemBridge::localCount() const { return static_cast<std::size_t>(lmp_->atom->nlocal); }

@@ -46,7 +46,9 @@ public:
     void evolve(int steps);
 
     // The DEM state for a restart (LIGGGHTS write_restart: particles, contact and wall histories), and a
-    // particle snapshot (dump custom: id type x y z vx vy vz radius, sorted by id, 17 digits).
+    // particle snapshot (dump custom: id type x y z vx vy vz radius, sorted by id, 17 digits). Each is
+    // written to "<dir>/.tmp.<name>" and renamed to `path` when complete: a run killed while writing
+    // leaves no partial file under `path`. Throws std::runtime_error if the rename fails.
     void writeRestart(const std::string& path);
     void writeParticles(const std::string& path);
 
@@ -63,6 +65,9 @@ public:
     cfdDem::PerParticleGasField& gasField() { return gasField_; }
 
 private:
+    // Runs commandBefore + temporary name + commandAfter, then renames the temporary file to `path`.
+    void writeComplete(const std::string& path, const std::string& commandBefore, const std::string& commandAfter);
+
     LAMMPS_NS::LAMMPS* lmp_ = nullptr;
     LAMMPS_NS::FixDragDense* drag_ = nullptr;
     cfdDem::PerParticleGasField gasField_;

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -112,6 +113,8 @@ public:
         auto r = std::from_chars(t.data(), t.data() + t.size(), v);
         if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
             fail("expected a number " + context + ", got " + (t.empty() ? "end of file" : "'" + t.substr(0, 40) + "'"));
+        // OpenFOAM writes nan/inf for a diverged field: never let them into the analysis.
+        if (!std::isfinite(v)) fail("expected a finite number " + context + ", got '" + t.substr(0, 40) + "'");
         return v;
     }
 
@@ -127,7 +130,22 @@ public:
     // FoamFile { ... } into header_.
     void readHeader() {
         std::string t = token();
-        if (t != "FoamFile") fail("expected the 'FoamFile' header, got " + (t.empty() ? "end of file" : "'" + t + "'"));
+        if (t != "FoamFile") {
+            bool binary = false;
+            std::string shown;
+            for (unsigned char c : t.substr(0, 40)) {
+                if (c < 0x20 || c >= 0x7f) {
+                    binary = true;
+                    char hex[5];
+                    std::snprintf(hex, sizeof hex, "\\x%02x", c);
+                    shown += hex;
+                } else {
+                    shown += static_cast<char>(c);
+                }
+            }
+            fail("expected the 'FoamFile' header, got " + (t.empty() ? "end of file" : "'" + shown + "'") +
+                 (binary ? " (binary data: not an OpenFOAM field file, e.g. HDF5)" : ""));
+        }
         expect('{', "after FoamFile");
         for (;;) {
             std::string key = token();
@@ -236,6 +254,11 @@ public:
                 if (elem == 8 && kind != ListKind::Label) {
                     double v;
                     std::memcpy(&v, p + i * 8, 8);
+                    if (!std::isfinite(v))
+                        throwInputError(path_, lineAt(start),
+                                        "binary list of " + what + ": value " + std::to_string(i / width) + " of " +
+                                            std::to_string(n) + " is " + (std::isnan(v) ? "nan" : "inf") +
+                                            ", expected a finite number (a diverged run, or a corrupt file)");
                     out.push_back(v);
                 } else if (elem == 8) {
                     std::int64_t v;

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <ostream>
@@ -43,6 +44,7 @@ public:
                 if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
                 pos_ = end_;
                 ++line_;
+                unterminated_ = true;
                 return true;
             }
             // Move the partial line to the front and refill (grow when one line fills the buffer).
@@ -58,6 +60,8 @@ public:
     }
     long line() const { return line_; }
     const std::string& path() const { return path_; }
+    // The last line returned ended the file without a newline (LIGGGHTS ends every line with one).
+    bool unterminated() const { return unterminated_; }
 
 private:
     std::string path_;
@@ -65,6 +69,7 @@ private:
     std::vector<char> buffer_;
     std::size_t pos_ = 0, end_ = 0;
     bool eof_ = false;
+    bool unterminated_ = false;
     long line_ = 0;
 };
 
@@ -89,8 +94,24 @@ std::size_t splitFields(std::string_view s, std::vector<std::string_view>& out) 
     return out.size();
 }
 
+bool isBinary(std::string_view s) {
+    for (unsigned char c : s)
+        if ((c < 0x20 && c != '\t') || c >= 0x7f) return true;
+    return false;
+}
+
+// At most 60 characters, bytes outside printable ASCII as \xNN (a binary file stays readable).
 std::string shown(std::string_view s) {
-    std::string t(s.substr(0, 60));
+    std::string t;
+    for (unsigned char c : s.substr(0, 60)) {
+        if ((c < 0x20 && c != '\t') || c >= 0x7f) {
+            char hex[5];
+            std::snprintf(hex, sizeof hex, "\\x%02x", c);
+            t += hex;
+        } else {
+            t += static_cast<char>(c);
+        }
+    }
     return s.size() > 60 ? t + "..." : t;
 }
 
@@ -99,6 +120,8 @@ double toDouble(const LineSource& src, std::string_view field, const std::string
     auto r = std::from_chars(field.data(), field.data() + field.size(), v);
     if (r.ec != std::errc() || r.ptr != field.data() + field.size())
         throwInputError(src.path(), src.line(), what + ": expected a number, got '" + shown(field) + "'");
+    if (!std::isfinite(v))
+        throwInputError(src.path(), src.line(), what + ": expected a finite number, got '" + shown(field) + "'");
     return v;
 }
 
@@ -159,7 +182,8 @@ bool LiggghtsDumpReader::next(ParticleSnapshot& s) {
         head = trim(line);
     } while (head.empty());
     if (head != "ITEM: TIMESTEP")
-        throwInputError(path_, src.line(), "expected 'ITEM: TIMESTEP', got '" + shown(head) + "'");
+        throwInputError(path_, src.line(), "expected 'ITEM: TIMESTEP', got '" + shown(head) + "'" +
+                                               (isBinary(head) ? " (binary data: not a LIGGGHTS text dump, e.g. HDF5 or a restart file)" : ""));
     s.clear();
     s.timestep = toInteger(src, nextLine("the timestep number"), "timestep");
 
@@ -280,7 +304,8 @@ bool LiggghtsDumpReader::next(ParticleSnapshot& s) {
                 } else {
                     double v = 0.0;
                     auto r = std::from_chars(p, q, v);
-                    if (r.ec != std::errc() || r.ptr != q) v = toDouble(src, f, "column '" + names[c] + "'");
+                    // nan or inf (a diverged run) would spread silently into every average.
+                    if (r.ec != std::errc() || r.ptr != q || !std::isfinite(v)) v = toDouble(src, f, "column '" + names[c] + "'");
                     switch (k) {
                         case kX: s.x[i] = v; break;
                         case kY: s.y[i] = v; break;
@@ -314,6 +339,12 @@ bool LiggghtsDumpReader::next(ParticleSnapshot& s) {
                                 "atom line has " + std::to_string(lastNeeded + 1 + extra) + " columns, expected " +
                                     std::to_string(ncol) + " (" + std::string(l.substr(12)) + ")");
         }
+        // A file cut inside the last atom line of a snapshot can still have every column ("0.0025" cut to
+        // "0.00"). (Cut in an earlier line, the count check above reports the missing lines.)
+        if (src.unterminated() && i + 1 == N)
+            throwInputError(path_, src.line(),
+                            "the file ends inside this atom line (no newline after it): truncated, expected " +
+                                std::to_string(N) + " complete atom lines after 'ITEM: ATOMS' (line " + std::to_string(headerLine) + ")");
     }
     ++count_;
     return true;
