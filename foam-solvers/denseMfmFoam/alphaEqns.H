@@ -71,7 +71,6 @@
     {
         alphaS += alphas[i];
     }
-    alphaS.correctBoundaryConditions();
     alphaG = 1.0 - alphaS;
     alphaPhiG = phi;
     for (label i = 0; i < nSpecies; ++i)
@@ -86,6 +85,29 @@
             << " volume " << setprecision(16)
             << gSum(alphas[i].primitiveField()*mesh.V().field()) << setprecision(6) << endl;
     }
+    // The per-species bounds do not bound the total: count every cell the
+    // step left above its eps_max (the frictional stress is what holds a
+    // packed bed; docs/mfm.md), never silently.
+    {
+        label nOver = 0;
+        scalar worst = 0;
+        forAll(alphaS, c)
+        {
+            if (alphaS[c] > maxPackingField[c] + 1e-9)
+            {
+                ++nOver;
+                worst = max(worst, alphaS[c] - maxPackingField[c]);
+            }
+        }
+        reduce(nOver, sumOp<label>());
+        reduce(worst, maxOp<scalar>());
+        if (nOver)
+        {
+            overPackedCells += nOver;
+            Info<< "alpha.solids above eps_max in " << nOver << " cells (by up to " << worst << ")" << endl;
+        }
+    }
+
     Info<< "alpha.solids: min " << gMin(alphaS.primitiveField())
         << " max " << gMax(alphaS.primitiveField())
         << " solids volume " << setprecision(16)

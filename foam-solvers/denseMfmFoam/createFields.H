@@ -10,9 +10,26 @@ const dimensionedScalar rhoG("rhoG", dimDensity, models.rhoG());
 const dimensionedScalar muG("muG", dimDynamicViscosity, models.muG());
 const scalar residualAlpha = models.residualAlpha();
 
+// Cell-steps with a total solids fraction above eps_max (reported at the end).
+label overPackedCells = 0;
+
+// State carried from one step into the next step's solids continuity
+// (x_i, dP/d alpha_i, the face response R_i): written, and read back on
+// restart so that a resumed run continues the uninterrupted one.
+const bool resumedState = IOobject("pPrime." + speciesNames[0], runTime.timeName(), mesh)
+    .typeHeaderOk<volScalarField>(true);
+
 // Make a cell-valued (zeroGradient) derived field.
 auto derivedField = [&mesh, &runTime](const word& name, const dimensionSet& dims, bool write)
 {
+    if (write && IOobject(name, runTime.timeName(), mesh).typeHeaderOk<volScalarField>(true))
+    {
+        return new volScalarField
+        (
+            IOobject(name, runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+            mesh
+        );
+    }
     return new volScalarField
     (
         IOobject(name, runTime.timeName(), mesh, IOobject::NO_READ,
@@ -95,18 +112,18 @@ forAll(speciesNames, i)
 }
 
 // Total solids fraction (written) and gas fraction.
+// (calculated patches: the sum of the species' patch values, so that the gas
+// fraction on an inlet is that of the species' conditions)
+tmp<volScalarField> tAlphaSum(1.0*alphas[0]);
+for (label i = 1; i < nSpecies; ++i)
+{
+    tAlphaSum.ref() += alphas[i];
+}
 volScalarField alphaS
 (
     IOobject("alpha.solids", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
-    mesh,
-    dimensionedScalar(dimless, Zero),
-    zeroGradientFvPatchScalarField::typeName
+    tAlphaSum
 );
-forAll(alphas, i)
-{
-    alphaS += alphas[i];
-}
-alphaS.correctBoundaryConditions();
 
 volScalarField alphaG
 (
@@ -148,15 +165,16 @@ if (Theta.dimensions() != dimEnergy)
         << " (theta = m <C^2>/3, mfm-closures.md §2)" << exit(FatalError);
 }
 
-// Mixture volume flux (divergence free after the pressure equation).
+// Mixture volume flux (divergence free after the pressure equation), built as
+// pEqn.H builds it: sum_i alpha_i,f phi_i + (1 - sum_i alpha_i,f) phi_gas.
 surfaceScalarField phi
 (
     IOobject("phi", runTime.timeName(), mesh),
-    fvc::interpolate(alphaG)*phiG
+    alphaPhis[0] + (1.0 - fvc::interpolate(alphas[0]))*phiG
 );
-forAll(alphaPhis, i)
+for (label i = 1; i < nSpecies; ++i)
 {
-    phi += alphaPhis[i];
+    phi += alphaPhis[i] - fvc::interpolate(alphas[i])*phiG;
 }
 surfaceScalarField alphaPhiG("alphaPhi.gas", phi);
 forAll(alphaPhis, i)
@@ -179,8 +197,8 @@ forAll(speciesNames, i)
     betas.set(i, derivedField("beta." + s, dimDensity/dimTime, false));
     muI.set(i, derivedField("mu." + s, dimDynamicViscosity, false));
     lambdaI.set(i, derivedField("lambda." + s, dimDynamicViscosity, false));
-    numberFraction.set(i, derivedField("x." + s, dimless, false));
-    dPdAlpha.set(i, derivedField("pPrime." + s, dimPressure, false));
+    numberFraction.set(i, derivedField("x." + s, dimless, true));
+    dPdAlpha.set(i, derivedField("pPrime." + s, dimPressure, true));
     thermalForce.set(i, derivedField("thermalForce." + s, dimPressure, false));
     speciesTheta.set(i, derivedField("Theta." + s, dimVelocity*dimVelocity, true));
     segregationForce.set
@@ -237,16 +255,24 @@ volScalarField& maxPackingField = *maxPackingPtr;
 PtrList<surfaceScalarField> selfSensitivity(nSpecies);
 forAll(speciesNames, i)
 {
-    selfSensitivity.set
-    (
-        i,
-        new surfaceScalarField
+    IOobject rapIO("rAP." + speciesNames[i], runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE);
+    if (resumedState && rapIO.typeHeaderOk<surfaceScalarField>(true))
+    {
+        selfSensitivity.set(i, new surfaceScalarField(rapIO, mesh));
+    }
+    else
+    {
+        selfSensitivity.set
         (
-            IOobject("rAP." + speciesNames[i], runTime.timeName(), mesh),
-            mesh,
-            dimensionedScalar(dimVolume*dimTime/dimMass, Zero)
-        )
-    );
+            i,
+            new surfaceScalarField
+            (
+                IOobject("rAP." + speciesNames[i], runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+                mesh,
+                dimensionedScalar(dimVolume*dimTime/dimMass, Zero)
+            )
+        );
+    }
 }
 
 // Patches whose fluxes are prescribed by the velocity BCs: p is

@@ -95,7 +95,25 @@ int main(int argc, char *argv[])
         return false;
     };
 
-    #include "updateClosures.H"
+    {
+        // On restart keep x_i and dP/d alpha_i of the step that wrote the
+        // time directory (the start-up closures would see a later Theta).
+        PtrList<volScalarField> kept(2*nSpecies);
+        for (label i = 0; i < nSpecies; ++i)
+        {
+            kept.set(2*i, new volScalarField("kept", numberFraction[i]));
+            kept.set(2*i + 1, new volScalarField("kept", dPdAlpha[i]));
+        }
+        #include "updateClosures.H"
+        if (resumedState)
+        {
+            for (label i = 0; i < nSpecies; ++i)
+            {
+                numberFraction[i] = kept[2*i];
+                dPdAlpha[i] = kept[2*i + 1];
+            }
+        }
+    }
     #include "writeSeries.H"
 
     Info<< "\nStarting time loop\n" << endl;
@@ -132,6 +150,11 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
+    if (overPackedCells)
+    {
+        Info<< "denseMfmFoam: " << overPackedCells << " cell-steps had a total solids fraction"
+            << " above eps_max (see docs/mfm.md: a frictional stress holds a packed bed)" << endl;
+    }
     Info<< "End\n" << endl;
     return 0;
 }

@@ -8,6 +8,8 @@ directory and check the written fields.  Usage: check_mfm.py <bin dir> <test>, t
                 run of the same bed (1e-10)
   tfm           N = 1 against denseTfmFoam on the same column (alpha 0.30 settling, transported Theta,
                 theta0 = 1e-4 m2/s2, 500 steps): every field within 1e-6 of the field's largest value
+  restart       binary bed fluidised at 1.2 m/s, 2000 steps straight against 1000 + restart + 1000 (startFrom
+                latestTime, 17-digit fields): every field within 1e-13 of its largest value
   maxPacking    composition-dependent eps_max (shifted Brouwers, monodisperseValue 0.60): 2.5 mm below,
                 1.5 mm above, one step: eps_max = 0.60 (1e-12) in every one-species cell, above it in mixed cells
 Prints PASS or FAIL."""
@@ -180,10 +182,43 @@ def test_max_packing(bindir, work):
     return len(mono) > 20 and dm < 1e-12 and len(mixed) >= 1 and min(mixed) > 0.60 + 1e-3
 
 
+def test_restart(bindir, work):
+    straight, split = os.path.join(work, "straight"), os.path.join(work, "split")
+    for case in (straight, split):
+        make_case(case, [("small", 1.5e-3, RHO, 0.1375), ("large", 2.5e-3, RHO, 0.4125)], bed=(0.0, 0.10),
+                  inlet=1.2, end_time=0.2, adjust=False, theta0=mass(1.5e-3) * 1e-4)
+        cd = os.path.join(case, "system", "controlDict")
+        s = open(cd).read().replace("writePrecision  12;", "writePrecision  17;").replace(
+            "startFrom       startTime;", "startFrom       latestTime;")
+        open(cd, "w").write(s)
+    run(straight, "denseMfmFoam", bindir)
+    cd = os.path.join(split, "system", "controlDict")
+    s = open(cd).read()
+    open(cd, "w").write(s.replace("endTime         0.2;", "endTime         0.1;").replace(
+        "writeInterval   0.2;", "writeInterval   0.1;"))
+    run(split, "denseMfmFoam", bindir)
+    open(cd, "w").write(s.replace("writeInterval   0.2;", "writeInterval   0.1;"))
+    with open(os.path.join(split, "log.restart"), "w") as log:
+        r = subprocess.run([os.path.join(bindir, "denseMfmFoam")], cwd=split, env=ENV, stdout=log,
+                           stderr=subprocess.STDOUT, timeout=300)
+    if r.returncode != 0:
+        print("FAIL: the restarted run exited with %d" % r.returncode)
+        return False
+    ok = True
+    for f in ("alpha.small", "alpha.large", "U.small", "U.large", "U.gas", "p", "Theta"):
+        x, y = flat(read_internal(f"{straight}/0.2/{f}")), flat(read_internal(f"{split}/0.2/{f}"))
+        big = max(abs(v) for v in x)
+        d = max(abs(p - q) for p, q in zip(x, y))
+        print("%-12s max |straight - restarted| %.3e (max |value| %.4g, relative %.3e; limit 1e-13)"
+              % (f, d, big, d / big))
+        ok &= d <= 1e-13 * big and big > 0
+    return ok
+
+
 def main():
     bindir, test = sys.argv[1], sys.argv[2]
     tests = {"conservation": test_conservation, "identical": test_identical, "tfm": test_tfm,
-             "maxPacking": test_max_packing}
+             "maxPacking": test_max_packing, "restart": test_restart}
     work = tempfile.mkdtemp(prefix="mfm-")
     try:
         ok = tests[test](bindir, work)
