@@ -134,6 +134,13 @@ public:
         density_.setSize(N);
         forAll(names_, i)
         {
+            if (names_[i] == "gas" || names_[i] == "solids")
+            {
+                FatalIOErrorInFunction(sp)
+                    << "mfmProperties: species." << names_[i] << ": the names gas and solids are"
+                    << " taken (U.gas, alpha.solids = the total); name the species otherwise"
+                    << exit(FatalIOError);
+            }
             if (!sp.isDict(names_[i]))
             {
                 FatalIOErrorInFunction(sp)

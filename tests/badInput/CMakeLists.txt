@@ -5,11 +5,11 @@ set(_d ${CMAKE_CURRENT_SOURCE_DIR})
 set(_bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 if(DENSEBED_HAVE_OPENFOAM)
   add_test(NAME badInput.table COMMAND ${_d}/run_bad_input.py ${_bin})
-  set_tests_properties(badInput.table PROPERTIES LABELS "badInput;foam;cfdDem;tfm;liggghts;cli"
+  set_tests_properties(badInput.table PROPERTIES LABELS "badInput;foam;cfdDem;tfm;mfm;liggghts;cli"
                        PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 900)
 else()
   add_test(NAME badInput.table COMMAND ${_d}/run_bad_input.py ${_bin}
-           --skip-tools denseDemFoam,denseTfmFoam)
+           --skip-tools denseDemFoam,denseTfmFoam,denseMfmFoam)
   set_tests_properties(badInput.table PROPERTIES LABELS "badInput;liggghts;cli"
                        PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)
 endif()

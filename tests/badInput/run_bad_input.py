@@ -22,7 +22,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TESTS = os.path.dirname(HERE)
-TIMEOUT = {"denseDemFoam": 120, "denseTfmFoam": 120, "denseLiggghts": 30, "denseBed": 30}
+TIMEOUT = {"denseDemFoam": 120, "denseTfmFoam": 120, "denseMfmFoam": 120, "denseLiggghts": 30, "denseBed": 30}
 BEGIN, END = "<!-- badInput table: begin (tests/badInput/run_bad_input.py) -->", "<!-- badInput table: end -->"
 
 
@@ -116,7 +116,7 @@ def run_row(row, bin_dir, scratch):
         src = os.path.join(TESTS, row.base)
         dst = os.path.join(work, os.path.basename(row.base.rstrip("/")))
         (shutil.copytree if os.path.isdir(src) else shutil.copy)(src, dst)
-        if row.tool in ("denseDemFoam", "denseTfmFoam"):
+        if row.tool in ("denseDemFoam", "denseTfmFoam", "denseMfmFoam"):
             cwd = dst
             r = subprocess.run(["blockMesh"], cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
             if r.returncode != 0:
