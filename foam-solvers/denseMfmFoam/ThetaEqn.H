@@ -39,6 +39,16 @@
     ThetaEqn.relax();
     ThetaEqn.solve();
     Theta.max(dimensionedScalar(Theta.dimensions(), Zero));
+    label nCapped = 0;
+    forAll(Theta, c)
+    {
+        if (Theta[c] > models.thetaMax())
+        {
+            Theta[c] = models.thetaMax();
+            ++nCapped;
+        }
+    }
+    thetaCapped.add(nCapped);
     Theta.correctBoundaryConditions();
 }
 Info<< "Theta: min " << gMin(Theta.primitiveField()) << " max " << gMax(Theta.primitiveField())

@@ -10,6 +10,13 @@ const dimensionedScalar rhoG("rhoG", dimDensity, models.rhoG());
 const dimensionedScalar muG("muG", dimDynamicViscosity, models.muG());
 const scalar residualAlpha = models.residualAlpha();
 
+// Uses of the Theta cap (reported once, and at the end of the run).
+denseFoamModels::closureLimiter thetaCapped
+(
+    "denseMfmFoam Theta",
+    "Theta above thetaMax (x the lightest particle mass): set to the cap"
+);
+
 // Cell-steps with a total solids fraction above eps_max (reported at the end).
 label overPackedCells = 0;
 

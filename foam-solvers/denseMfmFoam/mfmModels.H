@@ -72,11 +72,19 @@ private:
     scalar residualAlpha_;
     scalar residualAlphaKtgf_;
     scalar thetaMin_;
+    scalar thetaMax_;             // cap of Theta [J]: thetaMax [m2/s2] x the lightest particle mass
+    scalar velocityLimit_;        // a species or gas speed above this stops the run [m/s]
 
     autoPtr<densePhase::frictionalPressure> friction_;
 
     mutable denseFoamModels::closureLimiter alphaLimiter_;
 
+
+    template<class T>
+    T readPositive(const dictionary& d, const word& key, const T def) const
+    {
+        return d.found(key) ? readPositive<T>(d, key) : def;
+    }
 
     template<class T>
     T readPositive(const dictionary& d, const word& key) const
@@ -281,6 +289,18 @@ public:
         residualAlphaKtgf_ = dict_.getOrDefault<scalar>("residualAlphaKtgf", 1e-4);
         // theta floor of the closures [J]: they need theta > 0.
         thetaMin_ = dict_.getOrDefault<scalar>("thetaMin", 1e-20);
+        // Cap of the fluctuation energy per unit mass of the lightest species [m2/s2] (as
+        // denseTfmFoam's thetaMax): dilute cells, whose mixture-volume viscosity stays finite as
+        // alpha -> 0, can otherwise heat without bound.  Each use is counted and reported.
+        {
+            scalar mMin = GREAT;
+            forAll(names_, i)
+            {
+                mMin = min(mMin, particleMass(i));
+            }
+            thetaMax_ = readPositive<scalar>(dict_, "thetaMax", 100.0)*mMin;
+        }
+        velocityLimit_ = readPositive<scalar>(dict_, "velocityLimit", 100.0);
 
         friction_.reset(new densePhase::frictionalPressure(dict_, "mfmProperties", maxPacking_));
 
@@ -316,6 +336,8 @@ public:
         scalar residualAlpha() const { return residualAlpha_; }
         scalar residualAlphaKtgf() const { return residualAlphaKtgf_; }
         scalar thetaMin() const { return thetaMin_; }
+        scalar thetaMax() const { return thetaMax_; }
+        scalar velocityLimit() const { return velocityLimit_; }
         bool compositionDependentPacking() const { return packing_ != packingModel::fixed; }
         const densePhase::frictionalPressure& friction() const { return *friction_; }
         const denseFoamModels::closureLimiter& limiter() const { return alphaLimiter_; }

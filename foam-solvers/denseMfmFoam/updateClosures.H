@@ -121,8 +121,12 @@
                 }
                 for (label i = 0; i < nSpecies; ++i)
                 {
+                    // An empty cell gives no species a share of the normal
+                    // stress (x_i = 0; for one species x = 1, as in the TFM):
+                    // a share there would push the absent species of the
+                    // neighbouring face with nothing to resist it.
                     numberFraction[i][c] =
-                        nTot > 0 ? epsC[i]/models.particleVolume(i)/nTot : 1.0/nSpecies;
+                        nTot > 0 ? epsC[i]/models.particleVolume(i)/nTot : (nSpecies == 1 ? 1.0 : 0.0);
                     segregationForce[i][c] = Zero;
                     muI[i][c] = lambdaI[i][c] = thermalForce[i][c] = 0;
                     speciesTheta[i][c] = Theta[c]/models.particleMass(i);
