@@ -197,7 +197,8 @@ PtrList<volScalarField> numberFraction(nSpecies); // x_i = n_i/n: share of grad(
 PtrList<volScalarField> dPdAlpha(nSpecies);       // d(p_s + P_f)/d alpha_i at constant theta [Pa]
 PtrList<volScalarField> thermalForce(nSpecies);   // t_i [Pa], force t_i grad ln theta
 PtrList<volScalarField> speciesTheta(nSpecies);   // theta_i/m_i [m2/s2] (written)
-PtrList<volVectorField> segregationForce(nSpecies); // G_i = Pi_i - x_i sum_j Pi_j [N/m3]
+PtrList<volVectorField> segregationForce(nSpecies); // G_i = Pi^ex_i - x_i sum_j Pi^ex_j [N/m3]
+PtrList<volScalarField> idealPressure(nSpecies);   // n_i theta [Pa]: its gradient acts on the faces
 forAll(speciesNames, i)
 {
     const word& s = speciesNames[i];
@@ -208,6 +209,7 @@ forAll(speciesNames, i)
     dPdAlpha.set(i, derivedField("pPrime." + s, dimPressure, true));
     thermalForce.set(i, derivedField("thermalForce." + s, dimPressure, false));
     speciesTheta.set(i, derivedField("Theta." + s, dimVelocity*dimVelocity, true));
+    idealPressure.set(i, derivedField("pIdeal." + s, dimPressure, false));
     segregationForce.set
     (
         i,
@@ -235,7 +237,10 @@ for (label i = 0; i < nSpecies; ++i)
 }
 
 autoPtr<volScalarField> PsPtr(derivedField("Ps.solids", dimPressure, true));
-volScalarField& Ps = *PsPtr;   // p_s + P_f
+volScalarField& Ps = *PsPtr;
+// p_s + P_f - sum_i n_i theta: the excess normal stress, shared as x_i on the faces
+autoPtr<volScalarField> PexPtr(derivedField("Pex.solids", dimPressure, false));
+volScalarField& Pex = *PexPtr;   // p_s + P_f
 autoPtr<volScalarField> muSPtr(derivedField("mu.solids", dimDynamicViscosity, false));
 volScalarField& muS = *muSPtr;
 autoPtr<volScalarField> lambdaSPtr(derivedField("lambda.solids", dimDynamicViscosity, false));

@@ -5,7 +5,8 @@
 //     (A_i of the cell matrix holds beta_i, not the friction: UEqns.H)
 //     A_g phi_g - sum_i beta_i phi_i             = X_g - alphaW_g snGrad(p)|Sf|
 //     X_i = A_i flux(H_i/A_i) + alpha_i rho_i ddtCorr_i + alphaW_i rho_i g.Sf
-//           - x_i,f snGrad(p_s + P_f)|Sf|
+//           - snGrad(n_i theta)|Sf| - x_i,f snGrad(p_s + P_f - n theta)|Sf|
+//           (one species: - snGrad(p_s + P_f)|Sf|, the TFM's term)
 //     X_g = A_g flux(H_g/A_g) + alpha_g rho_g ddtCorr_g + alphaW_g rho_g g.Sf
 // giving phi_k = phiStar_k - D_k snGrad(p)|Sf| and the pressure equation
 // laplacian(sum alpha_k,f D_k, p) = div(sum alpha_k,f phiStar_k).
@@ -35,6 +36,7 @@
     alphaWs.set(nSpecies, new surfaceScalarField("alphaW.gas", alphaWG));
 
     const surfaceScalarField snGradPsSf(fvc::snGrad(Ps)*mesh.magSf());
+    const surfaceScalarField snGradPexSf(fvc::snGrad(Pex)*mesh.magSf());
     PtrList<volScalarField> As(M);
     for (label i = 0; i < nSpecies; ++i)
     {
@@ -50,7 +52,12 @@
                 Afs[i]*fvc::flux(HbyA)
               + fvc::interpolate(rhos[i]*alphaEffs[i])*fvc::ddtCorr(Us[i], phis[i])
               + alphaWs[i]*rhos[i]*ghf
-              - (nSpecies == 1 ? tmp<surfaceScalarField>(snGradPsSf) : fvc::interpolate(numberFraction[i])*snGradPsSf)
+              - (
+                    nSpecies == 1
+                  ? tmp<surfaceScalarField>(snGradPsSf)
+                  : fvc::snGrad(idealPressure[i])*mesh.magSf()
+                  + fvc::interpolate(numberFraction[i])*snGradPexSf
+                )
             )
         );
     }

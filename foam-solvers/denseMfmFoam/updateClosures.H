@@ -6,11 +6,17 @@
 // the Theta equation.
 //
 // Species momentum force from the thermodynamic force Pi_i (4.6):
-//     Pi_i = sum_k T_ik grad n_k + n_i K_i^T grad theta = x_i grad p_s + G_i,
-//     G_i = Pi_i - x_i sum_j Pi_j   (sum_i G_i = 0; G = 0 exactly for N = 1),
-// x_i = n_i/n.  x_i grad(p_s + P_f) is applied on the faces (pEqn.H), so
-// that the packing is held by the implicit correction; G_i and the thermal
-// force t_i grad ln theta are cell forces (UEqns.H).
+//     Pi_i = sum_k T_ik grad n_k + n_i K_i^T grad theta
+//          = grad(n_i theta) + x_i grad(p_s - n theta) + G_i,
+//     G_i = Pi^ex_i - x_i sum_j Pi^ex_j,  Pi^ex_i = Pi_i - grad(n_i theta)
+// (sum_i G_i = 0; G = 0 exactly for N = 1), x_i = n_i/n.  The ideal part
+// grad(n_i theta) and x_i grad(p_s - n theta + P_f) act on the faces
+// (pEqn.H), so that the packing is held by the implicit correction and the
+// ideal (osmotic) force meets the face inertia: as a cell force, theta
+// grad n_i on a species absent from the cell but present next to it had
+// nothing to resist it (measured: 106 m/s in a dilute wall cell).  G_i and
+// the thermal force t_i grad ln theta are cell forces (UEqns.H); both are
+// proportional to n_i.
 {
 
     #include "mixtureVelocity.H"
@@ -74,17 +80,24 @@
                 gamma0ByTheta[c] = res.dissipationRate/th;
                 gamma1ByTheta[c] = res.dissipationDivergenceCoefficient/th;
 
+                // Excess part: T_ik - theta delta_ik and n_i (K_i^T - 1).
                 vector sumPi = Zero;
                 vector Pi[denseMfm::mf::maxSpecies];
+                scalar sumIdeal = 0;
                 for (label i = 0; i < nSpecies; ++i)
                 {
-                    Pi[i] = res.numberDensity(i)*res.thermalFactor(i)*gradTheta[c];
+                    const scalar ni = res.numberDensity(i);
+                    Pi[i] = ni*(res.thermalFactor(i) - 1)*gradTheta[c];
                     for (label k = 0; k < nSpecies; ++k)
                     {
-                        Pi[i] += res.thermodynamicForceMatrix(i, k)*gradN[k][c];
+                        const scalar Tex = res.thermodynamicForceMatrix(i, k) - (i == k ? th : 0.0);
+                        Pi[i] += Tex*gradN[k][c];
                     }
                     sumPi += Pi[i];
+                    idealPressure[i][c] = ni*th;
+                    sumIdeal += ni*th;
                 }
+                Pex[c] = Ps[c] - sumIdeal;
                 for (label i = 0; i < nSpecies; ++i)
                 {
                     const scalar x = res.numberDensity(i)/res.totalNumberDensity;
@@ -112,6 +125,7 @@
                 // No particle-particle interaction below residualAlphaKtgf
                 // (thesis: 0.01% solids): no KTGF stress, friction or forces.
                 Ps[c] = Pf;
+                Pex[c] = Pf;
                 muS[c] = lambdaS[c] = kappaS[c] = 0;
                 psByTheta[c] = gamma0ByTheta[c] = gamma1ByTheta[c] = 0;
                 scalar nTot = 0;
@@ -128,6 +142,7 @@
                     numberFraction[i][c] =
                         nTot > 0 ? epsC[i]/models.particleVolume(i)/nTot : (nSpecies == 1 ? 1.0 : 0.0);
                     segregationForce[i][c] = Zero;
+                    idealPressure[i][c] = 0;
                     muI[i][c] = lambdaI[i][c] = thermalForce[i][c] = 0;
                     speciesTheta[i][c] = Theta[c]/models.particleMass(i);
                     dPdAlpha[i][c] = dPf;
@@ -149,12 +164,12 @@
     models.addLimited(nLimited);
 
     auto fix = [](volScalarField& f) { f.correctBoundaryConditions(); };
-    fix(Ps); fix(muS); fix(lambdaS); fix(kappaS); fix(psByTheta);
+    fix(Ps); fix(Pex); fix(muS); fix(lambdaS); fix(kappaS); fix(psByTheta);
     fix(gamma0ByTheta); fix(gamma1ByTheta); fix(betaByMass); fix(maxPackingField);
     for (label i = 0; i < nSpecies; ++i)
     {
         fix(betas[i]); fix(muI[i]); fix(lambdaI[i]); fix(numberFraction[i]);
-        fix(dPdAlpha[i]); fix(thermalForce[i]); fix(speciesTheta[i]);
+        fix(dPdAlpha[i]); fix(thermalForce[i]); fix(speciesTheta[i]); fix(idealPressure[i]);
         segregationForce[i].correctBoundaryConditions();
         for (label j = i + 1; j < nSpecies; ++j)
         {
