@@ -26,6 +26,8 @@ p.add_argument("--write", type=float, default=0.05, help="write interval [s]")
 p.add_argument("--series", type=float, default=0.01, help="bedSeries interval [s]")
 p.add_argument("--maxDeltaT", type=float, default=2e-4)
 p.add_argument("--fluctuation", type=float, default=0.05, help="amplitude of the uniform random inlet fluctuation")
+p.add_argument("--residualAlphaKtgf", type=float, default=1e-4,
+               help="no particle interaction below this solids fraction (thesis 0.01%%)")
 p.add_argument("--friction", choices=["JohnsonJackson", "none"], default="JohnsonJackson",
                help="frictional normal stress (the thesis has none; see README)")
 a = p.parse_args()
@@ -101,7 +103,9 @@ gas { density 1.2; viscosity 1.8e-5; }
 // pressure cannot hold a bed near U_mf, and the total solids fraction then passes eps_max (README).
 frictionalPressure  %s;
 JohnsonJacksonCoeffs { Fr 0.05; eta 2; p 5; alphaMinFriction 0.50; }
-""" % (a.epsMax, a.e, a.friction))
+// thesis: no particle-particle interaction below 0.01%% solids (L2867-2877)
+residualAlphaKtgf   %.12g;
+""" % (a.epsMax, a.e, a.friction, a.residualAlphaKtgf))
 write("system/controlDict", header("dictionary", "controlDict") + """application     denseMfmFoam;
 startFrom       latestTime;
 startTime       0;
