@@ -284,12 +284,12 @@ public:
         rhoG_ = readPositive<scalar>(gas, "density");
         muG_ = readPositive<scalar>(gas, "viscosity");
 
-        // Inertia and drag floor of a species.  1e-3, not the TFM's 1e-6: a
-        // trace species (alpha ~ 1e-7) in a dilute cell next to a dense one
-        // was accelerated without bound by the face forces of its neighbour
-        // (ch2 bed, 15 x 40 cells: 100 m/s within 10 ms at 1e-6 and 1e-4;
-        // stable at 1e-3; docs/mfm.md).
-        residualAlpha_ = dict_.getOrDefault<scalar>("residualAlpha", 1e-3);
+        // Inertia and drag floor of a species (as denseTfmFoam).  A larger
+        // floor (1e-3) kept a trace species stable but also made it a tracer
+        // of the gas: its weight, carried by the actual alpha on the faces,
+        // no longer matched its floored inertia, and the small species was
+        // blown into the freeboard (docs/mfm.md, "Open defect").
+        residualAlpha_ = dict_.getOrDefault<scalar>("residualAlpha", 1e-6);
         // Thesis (L2867-2877): particle-particle interaction needs 0.01% solids.
         residualAlphaKtgf_ = dict_.getOrDefault<scalar>("residualAlphaKtgf", 1e-4);
         // theta floor of the closures [J]: they need theta > 0.

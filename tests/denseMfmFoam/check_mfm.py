@@ -111,8 +111,6 @@ def test_tfm(bindir, work):
     m = mass(1.5e-3)
     mfm, tfm = os.path.join(work, "mfm"), os.path.join(work, "tfm")
     settling_case(mfm, [("glass", 1.5e-3, RHO, 0.30)], m)
-    with open(os.path.join(mfm, "constant", "mfmProperties"), "a") as f:
-        f.write("residualAlpha 1e-6;   // denseTfmFoam's default (the MFM's is 1e-3)\n")
     shutil.copytree(COLUMN, tfm)
     edits = {
         "system/blockMeshDict": [("outlet    { type patch;", "outlet    { type wall;")],
