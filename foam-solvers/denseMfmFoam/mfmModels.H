@@ -74,6 +74,7 @@ private:
     scalar thetaMin_;
     scalar thetaMax_;             // cap of Theta [J]: thetaMax [m2/s2] x the lightest particle mass
     scalar velocityLimit_;        // a species or gas speed above this stops the run [m/s]
+    scalar traceAlpha_;           // below this a species takes the mixture velocity of its cell
 
     autoPtr<densePhase::frictionalPressure> friction_;
 
@@ -306,6 +307,7 @@ public:
             thetaMax_ = readPositive<scalar>(dict_, "thetaMax", 100.0)*mMin;
         }
         velocityLimit_ = readPositive<scalar>(dict_, "velocityLimit", 100.0);
+        traceAlpha_ = dict_.getOrDefault<scalar>("traceAlpha", 1e-5);
 
         friction_.reset(new densePhase::frictionalPressure(dict_, "mfmProperties", maxPacking_));
 
@@ -343,6 +345,7 @@ public:
         scalar thetaMin() const { return thetaMin_; }
         scalar thetaMax() const { return thetaMax_; }
         scalar velocityLimit() const { return velocityLimit_; }
+        scalar traceAlpha() const { return traceAlpha_; }
         bool compositionDependentPacking() const { return packing_ != packingModel::fixed; }
         const densePhase::frictionalPressure& friction() const { return *friction_; }
         const denseFoamModels::closureLimiter& limiter() const { return alphaLimiter_; }

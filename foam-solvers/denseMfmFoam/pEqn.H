@@ -203,9 +203,23 @@
     }
 
     scalar maxUs = 0;
+    label nTrace = 0;
     for (label i = 0; i < nSpecies; ++i)
     {
         Us[i] = fvc::reconstruct(phis[i]);
+        // A species with (almost) nothing in a cell takes the mixture velocity
+        // there (trace cells: docs/mfm.md).
+        if (nSpecies > 1)
+        {
+            forAll(Us[i], c)
+            {
+                if (alphas[i][c] < models.traceAlpha())
+                {
+                    Us[i][c] = Umix[c];
+                    ++nTrace;
+                }
+            }
+        }
         Us[i].correctBoundaryConditions();
         maxUs = max(maxUs, gMax(mag(Us[i])().primitiveField()));
     }
