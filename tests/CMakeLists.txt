@@ -32,3 +32,6 @@ add_subdirectory(denseMfmFoam)
 
 # The bad-input table and the kill-during-write test (issue "Reliability").
 add_subdirectory(badInput)
+
+# Tutorial smoke runs.
+add_subdirectory(tutorials)

@@ -1,0 +1,10 @@
+# Smoke runs of the tutorials (issue 8: "CI runs only smoke versions, a few flow steps of each tutorial"):
+# each tutorial's own `Allrun --smoke`, in place (run/ and results/smoke/ are git-ignored).
+if(NOT DENSEBED_HAVE_OPENFOAM)
+  return()
+endif()
+set(_tut ${PROJECT_SOURCE_DIR}/tutorials)
+foreach(_t ch6-umf ch2-mfm-binary)
+  add_test(NAME tutorial.${_t}.smoke COMMAND ${_tut}/${_t}/Allrun --smoke)
+  set_tests_properties(tutorial.${_t}.smoke PROPERTIES LABELS "tutorial;foam" TIMEOUT 600 RUN_SERIAL TRUE)
+endforeach()
