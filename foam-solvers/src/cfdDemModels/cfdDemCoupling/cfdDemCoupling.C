@@ -390,6 +390,42 @@ void Foam::cfdDemCoupling::setGasAtParticles
         gas.gasDensity()[a] = gasDensity_;
         gas.gasViscosity()[a] = gasViscosity_;
     }
+
+    // Local Sauter mean <d> = sum V_p / sum (V_p/d_p) over the particles of each cell (thesis Eq. 5.4;
+    // the map's kernel weights), for the polydisperse drag laws (y_i = d_i/<d>). Skipped when every
+    // particle has the same diameter: then <d> = d and the drag fix uses its own diameter.
+    const double* r = dem_->radii();
+    scalar rMin = GREAT, rMax = 0;
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        rMin = min(rMin, r[a]);
+        rMax = max(rMax, r[a]);
+    }
+    reduce(rMin, minOp<scalar>());
+    reduce(rMax, maxOp<scalar>());
+    const bool polydisperse = rMax > rMin*(1 + 1e-12);
+    gas.enableSauterDiameter(polydisperse);
+    if (polydisperse)
+    {
+        const label nCells = mesh_.nCells();
+        const denseBed::cfdDem::ParticleArrays particles{n, dem_->positions(), r};
+        perParticle_.resize(std::max(perParticle_.size(), 4*n));
+        for (std::size_t a = 0; a < n; ++a)
+        {
+            perParticle_[a] = denseBed::closures::sphereVolume(2*r[a])/(2*r[a]);
+        }
+        double* volume = cellSum_.data();
+        double* surface = cellSum_.data() + nCells;
+        double* sauter = cellSum_.data() + 2*nCells;
+        map_->solidVolume(particles, volume);
+        std::fill(surface, surface + nCells, 0.0);
+        map_->scatter(perParticle_.data(), 1, surface);
+        for (label celli = 0; celli < nCells; ++celli)
+        {
+            sauter[celli] = surface[celli] > 0 ? volume[celli]/surface[celli] : 0.0;  // 0: own diameter
+        }
+        map_->gather(sauter, 1, 0, gas.sauterDiameter(), 1);
+    }
     // The DEM may reorder its particles during the sub-cycle (sorting, exchange): values go by id.
     gas.setTags(dem_->tags());
     mapSeconds_ += seconds() - t0;
