@@ -8,3 +8,7 @@ foreach(_t ch6-umf ch2-mfm-binary)
   add_test(NAME tutorial.${_t}.smoke COMMAND ${_tut}/${_t}/Allrun --smoke)
   set_tests_properties(tutorial.${_t}.smoke PROPERTIES LABELS "tutorial;foam" TIMEOUT 600 RUN_SERIAL TRUE)
 endforeach()
+# ch4-bubble-dem prints PASS or FAIL for its smoke pipeline.
+add_test(NAME tutorial.ch4-bubble-dem.smoke COMMAND ${_tut}/ch4-bubble-dem/Allrun --smoke)
+set_tests_properties(tutorial.ch4-bubble-dem.smoke PROPERTIES LABELS "tutorial;foam" TIMEOUT 600 RUN_SERIAL TRUE
+                     PASS_REGULAR_EXPRESSION "smoke\\): PASS" FAIL_REGULAR_EXPRESSION "FAIL")
