@@ -289,14 +289,7 @@ forAll(speciesNames, i)
 
 // Patches whose fluxes are prescribed by the velocity BCs: p is
 // fixedFluxPressure there (walls, inlets).
-labelList fixedFluxPatches;
-forAll(p.boundaryField(), patchi)
-{
-    if (isA<fixedFluxPressureFvPatchScalarField>(p.boundaryField()[patchi]))
-    {
-        fixedFluxPatches.append(patchi);
-    }
-}
+const labelList fixedFluxPatches(densePhase::fixedFluxPressurePatches(p));
 
 mesh.setFluxRequired(p.name());
 forAll(alphas, i)

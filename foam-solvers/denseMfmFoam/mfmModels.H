@@ -24,6 +24,7 @@ Description
 #include "fvCFD.H"
 #include "closureFields.H"
 #include "frictionalPressure.H"
+#include "dictionarySelection.H"
 
 #include "denseBed/closures/drag/DragLaws.h"
 #include "denseBed/closures/drag/SauterMean.h"
@@ -90,14 +91,7 @@ private:
     template<class T>
     T readPositive(const dictionary& d, const word& key) const
     {
-        const T v = d.get<T>(key);
-        if (!(v > 0))
-        {
-            FatalIOErrorInFunction(d)
-                << "mfmProperties: " << d.dictName() << "." << key << " = "
-                << v << " must be > 0" << exit(FatalIOError);
-        }
-        return v;
+        return densePhase::positiveEntry<T>(d, "mfmProperties", key);
     }
 
 
@@ -162,38 +156,9 @@ public:
             density_[i] = readPositive<scalar>(s, "density");
         }
 
-        dragName_ = dict_.get<word>("dragModel");
-        if (dragName_ == "none")
-        {
-            noDrag_ = true;
-        }
-        else
-        {
-            try
-            {
-                drag_ = drag::findDragLaw(dragName_);
-            }
-            catch (const ::denseBed::ClosureError&)
-            {
-                FatalIOErrorInFunction(dict_)
-                    << "mfmProperties: dragModel " << dragName_
-                    << " is unknown; valid values: " << drag::dragLawNames().c_str()
-                    << ", none" << exit(FatalIOError);
-            }
-        }
+        noDrag_ = !densePhase::selectDragLaw(dict_, "mfmProperties", dragName_, drag_);
 
-        const word rdfName = dict_.get<word>("radialDistribution");
-        try
-        {
-            rdf_ = kt::findRadialDistribution(rdfName);
-        }
-        catch (const ::denseBed::ClosureError&)
-        {
-            FatalIOErrorInFunction(dict_)
-                << "mfmProperties: radialDistribution " << rdfName
-                << " is unknown; valid values: "
-                << kt::radialDistributionNames().c_str() << exit(FatalIOError);
-        }
+        rdf_ = densePhase::selectRadialDistribution(dict_, "mfmProperties");
 
         // maxPacking 0.60;  or  maxPacking { model shiftedBrouwers; valueAtHalf 0.60; } (thesis Eq. 2.48
         // recipe: the run label is eps_max of a 50/50 cell) or { model shiftedBrouwers; monodisperseValue

@@ -159,14 +159,7 @@ surfaceScalarField rA1Pf
 
 // Patches whose fluxes are prescribed by the velocity BCs: p is
 // fixedFluxPressure there (walls, inlets).
-labelList fixedFluxPatches;
-forAll(p.boundaryField(), patchi)
-{
-    if (isA<fixedFluxPressureFvPatchScalarField>(p.boundaryField()[patchi]))
-    {
-        fixedFluxPatches.append(patchi);
-    }
-}
+const labelList fixedFluxPatches(densePhase::fixedFluxPressurePatches(p));
 
 mesh.setFluxRequired(p.name());
 mesh.setFluxRequired(alpha1.name());

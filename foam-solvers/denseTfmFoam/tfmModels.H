@@ -32,6 +32,7 @@ Description
 #include "fvCFD.H"
 #include "closureFields.H"
 #include "frictionalPressure.H"
+#include "dictionarySelection.H"
 
 #include "denseBed/closures/drag/DragLaws.h"
 #include "denseBed/closures/kineticTheory/TwoFluidClosures.h"
@@ -130,14 +131,7 @@ private:
     template<class T>
     T readPositive(const dictionary& d, const word& key) const
     {
-        const T v = d.get<T>(key);
-        if (!(v > 0))
-        {
-            FatalIOErrorInFunction(d)
-                << "tfmProperties: " << d.dictName() << "." << key << " = "
-                << v << " must be > 0" << exit(FatalIOError);
-        }
-        return v;
+        return densePhase::positiveEntry<T>(d, "tfmProperties", key);
     }
 
     ::denseBed::closures::kineticTheory::GranularState state
@@ -192,40 +186,9 @@ public:
     {
         using namespace ::denseBed::closures;
 
-        dragName_ = dict_.get<word>("dragModel");
-        if (dragName_ == "none")
-        {
-            noDrag_ = true;
-        }
-        else
-        {
-            try
-            {
-                drag_ = drag::findDragLaw(dragName_);
-            }
-            catch (const ::denseBed::ClosureError&)
-            {
-                FatalIOErrorInFunction(dict_)
-                    << "tfmProperties: dragModel " << dragName_
-                    << " is unknown; valid values: " << drag::dragLawNames().c_str()
-                    << ", none (no gas-solids coupling, for granular-only tests)"
-                    << exit(FatalIOError);
-            }
-        }
+        noDrag_ = !densePhase::selectDragLaw(dict_, "tfmProperties", dragName_, drag_);
 
-        const word rdfName = dict_.get<word>("radialDistribution");
-        try
-        {
-            rdf_ = kineticTheory::findRadialDistribution(rdfName);
-        }
-        catch (const ::denseBed::ClosureError&)
-        {
-            FatalIOErrorInFunction(dict_)
-                << "tfmProperties: radialDistribution " << rdfName
-                << " is unknown; valid values: "
-                << kineticTheory::radialDistributionNames().c_str()
-                << exit(FatalIOError);
-        }
+        rdf_ = densePhase::selectRadialDistribution(dict_, "tfmProperties");
 
         maxPacking_ = dict_.get<scalar>("maxPacking");
         if (!(maxPacking_ > 0 && maxPacking_ < 1))

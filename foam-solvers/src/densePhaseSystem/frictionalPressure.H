@@ -19,6 +19,7 @@ Description
 #define densePhase_frictionalPressure_H
 
 #include "fvCFD.H"
+#include "dictionarySelection.H"
 
 #include <cmath>
 
@@ -35,14 +36,7 @@ class frictionalPressure
 
     static scalar positive(const dictionary& d, const word& file, const word& key)
     {
-        const scalar v = d.get<scalar>(key);
-        if (!(v > 0))
-        {
-            FatalIOErrorInFunction(d)
-                << file << ": " << d.dictName() << "." << key << " = " << v
-                << " must be > 0" << exit(FatalIOError);
-        }
-        return v;
+        return positiveEntry<scalar>(d, file, key);
     }
 
 public:
