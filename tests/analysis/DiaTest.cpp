@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
 
 #include "TestFiles.h"
@@ -276,4 +277,137 @@ TEST(ImageCorrupt, TruncatedPngJpegAndUnknown) {
     expectImageError(truncatedCopy(png, "dia/head.png", 0.001), "PNG");
     expectImageError(test::writeFile("dia/text.png", "hello, not an image"), "not a PNG or JPEG");
     expectImageError(test::tempPath("dia/missing.png"), "cannot open");
+}
+
+namespace {
+
+// A 400 x 400 bed of 4 x 4 px green/blue blocks at random, 8% of its pixels grey background
+// (interstices); optionally a bubble: a disc of radius 50 px at (200, 200) showing the background, with
+// 3 x 3 px blue "raining" particles on a 12 px lattice inside radius 45. Returns the rain pixels.
+std::vector<std::array<int, 2>> bedWithBubble(Image& img, bool bubble) {
+    img = Image(400, 400);
+    std::mt19937 rng(11);
+    std::bernoulli_distribution coin(0.5), gap(0.08);
+    for (int by = 0; by < 100; ++by)
+        for (int bx = 0; bx < 100; ++bx) {
+            const bool green = coin(rng);
+            for (int y = 4 * by; y < 4 * by + 4; ++y)
+                for (int x = 4 * bx; x < 4 * bx + 4; ++x) {
+                    std::uint8_t* p = img.pixel(x, y);
+                    p[0] = 20;
+                    p[1] = green ? 200 : 30;
+                    p[2] = green ? 20 : 210;
+                }
+        }
+    for (int y = 0; y < 400; ++y)
+        for (int x = 0; x < 400; ++x)
+            if (gap(rng)) std::fill_n(img.pixel(x, y), 3, std::uint8_t{60});
+    std::vector<std::array<int, 2>> rain;
+    if (!bubble) return rain;
+    for (int y = 150; y < 250; ++y)
+        for (int x = 150; x < 250; ++x)
+            if ((x - 200) * (x - 200) + (y - 200) * (y - 200) < 50 * 50) std::fill_n(img.pixel(x, y), 3, std::uint8_t{60});
+    for (int cy = 158; cy <= 242; cy += 12)
+        for (int cx = 158; cx <= 242; cx += 12) {
+            if ((cx - 200) * (cx - 200) + (cy - 200) * (cy - 200) > 45 * 45) continue;
+            for (int y = cy - 1; y <= cy + 1; ++y)
+                for (int x = cx - 1; x <= cx + 1; ++x) {
+                    std::uint8_t* p = img.pixel(x, y);
+                    p[0] = 20;
+                    p[1] = 30;
+                    p[2] = 210;
+                    rain.push_back({x, y});
+                }
+        }
+    return rain;
+}
+
+}  // namespace
+
+TEST(DiaBubbles, LargeVoidFoundAndBlankedInterstitialVoidsKept) {
+    Image img;
+    const auto rain = bedWithBubble(img, true);
+    const auto classes = table32Classes();
+    DiaGridOptions o;
+    o.cellWidth = o.cellHeight = 40;
+    BubbleRemovalOptions bo;  // defaults: window 30 px, seed 0.9, edge 0.5
+    const BubbleMask m = detectImageBubbles(img, classes, o, bo);
+    ASSERT_EQ(m.areas.size(), 1u);
+    const double area = M_PI * 50.0 * 50.0;
+    EXPECT_NEAR(static_cast<double>(m.pixels) / area, 1.0, 0.05);
+    std::cout << "  bubble mask area / (pi R^2) = " << static_cast<double>(m.pixels) / area << '\n';
+    double cx = 0.0, cy = 0.0;
+    for (int y = 0; y < 400; ++y)
+        for (int x = 0; x < 400; ++x)
+            if (m.at(x, y)) {
+                cx += x + 0.5;
+                cy += y + 0.5;
+            }
+    EXPECT_NEAR(cx / m.pixels, 200.0, 1.0);
+    EXPECT_NEAR(cy / m.pixels, 200.0, 1.0);
+    for (const auto& r : rain) EXPECT_TRUE(m.at(r[0], r[1])) << r[0] << "," << r[1];  // particles in bubbles are neglected
+
+    // With 20 px cells, cell (10, 9) = [200, 220) x [200, 220) lies inside radius 45: blanked with the
+    // mask, its rain counted without.
+    o.cellWidth = o.cellHeight = 20;
+    const DiaGrid with = analyseImage(img, classes, o, &m), without = analyseImage(img, classes, o);
+    const auto centre = [](const DiaGrid& g) { return g.cells[static_cast<std::size_t>(9 * g.columns + 10)]; };
+    EXPECT_EQ(centre(with).particlePixels, 0u);
+    EXPECT_EQ(centre(with).bubblePixels, 400u);
+    EXPECT_GE(centre(without).particlePixels, 9u);
+    EXPECT_EQ(with.bubblePixelsTotal, m.pixels);
+    std::size_t sum = 0;
+    for (const auto& c : with.cells) sum += c.bubblePixels;
+    EXPECT_EQ(sum, m.pixels);
+
+    // The same bed without the bubble: its 8% interstices make no bubble.
+    Image dense;
+    bedWithBubble(dense, false);
+    EXPECT_EQ(detectImageBubbles(dense, classes, o, bo).areas.size(), 0u);
+    // A mask of another crop is refused; thresholds out of order are refused.
+    DiaGridOptions cropped = o;
+    cropped.cropLeft = 10;
+    EXPECT_THROW(analyseImage(img, classes, cropped, &m), AnalysisError);
+    bo.edgeFraction = 0.95;
+    EXPECT_THROW(detectImageBubbles(img, classes, o, bo), AnalysisError);
+}
+
+TEST(DiaCalibration, TernaryWithoutMediumIsTheBinaryEquation315) {
+    const TernaryCalibration t;  // both fits 0.45, -5.97, 0.8; small through its complement
+    const BinaryCalibration b;
+    for (double xl = 0.0; xl <= 1.0; xl += 0.05) {
+        const auto x = t.actual(1.0 - xl, 0.0, xl);
+        EXPECT_NEAR(x[2], b.actual(xl), 1e-15) << xl;
+        EXPECT_NEAR(x[0], 1.0 - b.actual(xl), 1e-15) << xl;
+        EXPECT_NEAR(x[1], 0.0, 1e-15);
+    }
+}
+
+TEST(DiaCalibration, TernaryLimitsClosureAndAuxiliaryFactor) {
+    TernaryCalibration t;
+    t.small = parseSpeciesFit("0.50,-14.5,0.8,0.57", true);
+    t.large = parseSpeciesFit("0.37,-9.16,0.8,0.055", false);
+    EXPECT_TRUE(t.small.complement);
+    EXPECT_FALSE(t.large.complement);
+    // Pure medium: F(0) = 0 for the large fit; the small one, through its complement, keeps
+    // (1 - c3)(1 - F(1)) = (1 - c3) a e^b of the binary limit.
+    auto m = t.actual(0.0, 1.0, 0.0);
+    EXPECT_NEAR(m[0], 0.50 * std::exp(-14.5) * (1.0 - 0.57), 1e-16);
+    EXPECT_EQ(m[2], 0.0);
+    EXPECT_NEAR(m[0] + m[1] + m[2], 1.0, 1e-15);
+    // Pure large: 1 - 0.37 e^{-9.16}; pure small: 1 - F(0) = 1 exactly.
+    EXPECT_NEAR(t.actual(0.0, 0.0, 1.0)[2], 1.0 - 0.37 * std::exp(-9.16), 1e-15);
+    EXPECT_EQ(t.actual(1.0, 0.0, 0.0)[0], 1.0);
+    EXPECT_EQ(t.actual(0.0, 0.0, 0.0), (std::array<double, 3>{0.0, 0.0, 0.0}));  // an empty cell
+    // Every composition sums to 1 with each fraction in [0, 1].
+    for (double s = 0.0; s <= 1.0; s += 0.1)
+        for (double l = 0.0; l <= 1.0 - s + 1e-12; l += 0.1) {
+            bool clipped = false;
+            const auto x = t.actual(s, std::max(0.0, 1.0 - s - l), l, &clipped);
+            EXPECT_NEAR(x[0] + x[1] + x[2], 1.0, 1e-14);
+            for (double v : x) EXPECT_TRUE(v >= 0.0 && v <= 1.0);
+        }
+    EXPECT_THROW(parseSpeciesFit("0.5,-14.5", true), AnalysisError);
+    EXPECT_THROW(parseSpeciesFit("0.5,x,0.8", true), AnalysisError);
+    EXPECT_TRUE(parseSpeciesFit("0.5,-1,0.8,direct", true).complement == false);
 }

@@ -34,6 +34,32 @@ add_cli_fail_test(analyse.bubblesNeedGrid "give one of --mesh dir or --grid" ana
 add_cli_fail_test(analyse.bubblesWrongGrid "alpha\\.air: internalField has 1600 values, the mesh has 100 cells"
   analyse bubbles ${ana_data}/bubble/0.1/alpha.air --grid 10,10,0,0.04,0,0.04)
 add_cli_fail_test(analyse.notAnImage "bed\\.dump: not a PNG or JPEG image" analyse dia ${ana_data}/bed.dump)
-add_cli_fail_test(analyse.badCalibration "--calibration expects none, text or alternative, got 'fit'"
+add_cli_fail_test(analyse.badCalibration "--calibration expects none, text, alternative or ternary, got 'fit'"
   analyse dia ${ana_data}/bed.dump --calibration fit)
 add_cli_fail_test(analyse.temperatureNoFiles "expected at least one input file" analyse temperature --grid 2,1,1)
+
+# Outputs: the heights table as an HDF5 series and a PNG plot; the spectrum of series.csv as an HDF5
+# series read back by the spectrum itself (501 bins 0.1 Hz apart); bubble fields with their XDMF.
+add_cli_test(analyse.heightsH5Plot "1000 +8 +0\\.0075 +0\\.012 +0\\.003"
+  analyse heights ${ana_data}/bed.dump --h5 ${CMAKE_CURRENT_BINARY_DIR}/analyse-heights.h5 --plot ${CMAKE_CURRENT_BINARY_DIR}/analyse-heights.png)
+set_tests_properties(cli.analyse.heightsH5Plot PROPERTIES FIXTURES_SETUP analyseHeightsOut)
+add_test(NAME cli.analyse.plotIsPng COMMAND python3 -c
+  "import sys; d = open(sys.argv[1], 'rb').read(); print('PNG', len(d) if d[:8] == bytes([137, 80, 78, 71, 13, 10, 26, 10]) else 'bad')"
+  ${CMAKE_CURRENT_BINARY_DIR}/analyse-heights.png)
+set_tests_properties(cli.analyse.plotIsPng PROPERTIES PASS_REGULAR_EXPRESSION "PNG [0-9][0-9][0-9][0-9]" LABELS cli FIXTURES_REQUIRED analyseHeightsOut)
+add_cli_test(analyse.spectrumH5 "1000 +0\\.01 +0\\.1 +2\\.5 +2\\.5 +150"
+  analyse spectrum ${ana_data}/series.csv --column dp --h5 ${CMAKE_CURRENT_BINARY_DIR}/analyse-spectrum.h5)
+set_tests_properties(cli.analyse.spectrumH5 PROPERTIES FIXTURES_SETUP analyseSpectrumOut)
+add_cli_test(analyse.spectrumOfH5 "501 +0\\.1 "
+  analyse spectrum ${CMAKE_CURRENT_BINARY_DIR}/analyse-spectrum.h5 --time frequency[Hz] --column amplitude)
+set_tests_properties(cli.analyse.spectrumOfH5 PROPERTIES FIXTURES_REQUIRED analyseSpectrumOut)
+add_cli_test(analyse.bubblesH5 "0\\.1 +0 +316 +0\\.000313492"
+  analyse bubbles ${ana_data}/bubble/0.1/alpha.air --grid 40,40,0,0.04,0,0.04 --h5 ${CMAKE_CURRENT_BINARY_DIR}/analyse-bubbles.h5)
+set_tests_properties(cli.analyse.bubblesH5 PROPERTIES FIXTURES_SETUP analyseBubblesOut)
+add_test(NAME cli.analyse.bubblesXdmf COMMAND python3 -c
+  "import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); print('attributes', sorted(a.get('Name') for a in r.iter('Attribute')), 'times', [t.get('Value') for t in r.iter('Time')])"
+  ${CMAKE_CURRENT_BINARY_DIR}/analyse-bubbles.xmf)
+set_tests_properties(cli.analyse.bubblesXdmf PROPERTIES PASS_REGULAR_EXPRESSION "attributes \\['alpha.air', 'bubble'\\] times \\['0.1'\\]"
+  LABELS cli FIXTURES_REQUIRED analyseBubblesOut)
+add_cli_fail_test(analyse.bubbleOptionNeedsBubbles "--bubble-window needs --bubbles" analyse dia ${ana_data}/bed.dump --bubble-window 20)
+add_cli_fail_test(analyse.ternaryNeedsMedium "--calibration ternary needs --medium" analyse dia ${ana_data}/bed.dump --calibration ternary)

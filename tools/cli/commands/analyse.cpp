@@ -1,6 +1,7 @@
 // denseBed analyse: the analysis toolkit (tools/analysis, docs/analysis.md) on LIGGGHTS dumps,
 // OpenFOAM time directories, CSV series and images. The work is in libdenseAnalysis; this file only
 // parses options and prints tables.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -9,7 +10,9 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <spawn.h>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
@@ -19,6 +22,7 @@
 #include "denseBed/analysis/dia/Dia.h"
 #include "denseBed/analysis/dia/Render.h"
 #include "denseBed/analysis/output/Csv.h"
+#include "denseBed/analysis/output/Hdf5.h"
 #include "denseBed/analysis/quantities/Bubbles.h"
 #include "denseBed/analysis/quantities/GranularTemperature.h"
 #include "denseBed/analysis/quantities/Heights.h"
@@ -48,7 +52,9 @@ const char* usage =
     "  dia           digital image analysis of PNG/JPEG images: compositions and s (Ch3)\n"
     "  render        front-view image of a DEM snapshot, particles coloured by species\n"
     "\n"
-    "Each takes --help. Tables for people by default, CSV with --csv, and --out file.csv writes CSV.\n";
+    "Each takes --help. Tables for people by default, CSV with --csv, and --out file.csv writes CSV.\n"
+    "Every quantity also takes --h5 file.h5 (the table as an HDF5 series; bubbles, temperature and dia\n"
+    "add their cell fields per snapshot, file.xmf for ParaView) and, except dia and render, --plot f.png.\n";
 
 const char* heightsHelp =
     "usage: denseBed analyse heights <dump...> [options]\n"
@@ -113,14 +119,26 @@ const char* diaHelp =
     "heights (Eq. 3.19) and s. Heights from the bottom of the crop.\n"
     "  --small c         colour class of the small species (default green)\n"
     "  --large c         colour class of the large species (default blue)\n"
-    "  --medium c        colour class of a medium species: ternary s_A, s_B (apparent fractions)\n"
+    "  --medium c        colour class of a medium species: ternary s_A, s_B\n"
     "  --cell w,h        cell size in pixels (default 120,120: 30 mm at 4000 px/m)\n"
     "  --scale m         metres per pixel (default 1: heights in pixels)\n"
     "  --crop l,t,r,b    crop in pixels, right/bottom exclusive (default: whole image)\n"
     "  --xsmall x        prescribed small fraction for S_max (default: from the image)\n"
-    "  --calibration k   none (default), text: (1-a)x + a(1-e^(b x^c)), alternative: a x + (1-a)(...)\n"
-    "  --abc a,b,c       calibration parameters (default 0.45,-5.97,0.8: 1.5/2.5 mm)\n"
+    "  --calibration k   none (default), text: (1-a)x + a(1-e^(b x^c)), alternative: a x + (1-a)(...);\n"
+    "                    with --medium: ternary (per-species fits below, docs/analysis.md)\n"
+    "  --abc a,b,c       binary calibration parameters (default 0.45,-5.97,0.8: 1.5/2.5 mm)\n"
+    "  --ternary-small f a,b,c[,c3][,complement|direct] (default 0.45,-5.97,0.8,0,complement)\n"
+    "  --ternary-large f the same for the large species (default 0.45,-5.97,0.8,0,direct)\n"
     "  --classes s;s     replace Table 3.2: name:hlo-hhi[+hlo-hhi]:smin-smax[:vmin-vmax];...\n"
+    "  --bubbles         remove bubbles first (thesis 3.3.3): large voids are blanked, their pixels not counted\n"
+    "  --bubble-window p smoothing box [px] (default 30: 3 diameters of 2.5 mm at 4000 px/m)\n"
+    "  --bubble-seed f   smoothed void fraction inside a bubble (default 0.9)\n"
+    "  --bubble-edge f   smoothed void fraction at its boundary (default 0.5)\n"
+    "  --bubble-void v   V below which a particle-coloured pixel is void (default 0.2)\n"
+    "  --bubble-min n    bubbles of fewer pixels are kept as bed (default 0)\n"
+    "  --bubble-image f  write the crop with the bubbles painted black (PNG; with several images: f_<k>.png)\n"
+    "  --h5 f.h5         the table as an HDF5 series, and per image the cell fields (V, bubble pixels,\n"
+    "                    apparent fraction per class) in f.fields/ with f.xmf for ParaView\n"
     "  --out, --csv as for heights\n";
 
 const char* renderHelp =
@@ -170,23 +188,101 @@ std::vector<int> types(const CliArgs& a, const std::string& name, const std::str
     return out;
 }
 
-// The table on stdout, and as CSV in --out.
+// What --plot draws from a table (tools/plot/plot_series.py).
+struct PlotSpec {
+    PlotSpec(std::string xColumn, std::vector<std::string> yColumns, std::string groupColumn = "")
+        : x(std::move(xColumn)), y(std::move(yColumns)), group(std::move(groupColumn)) {}
+    std::string x;
+    std::vector<std::string> y;
+    std::string group;          // one curve per value of this column
+    std::string style = "line"; // or "points"
+    std::string xlabel, ylabel, title;
+    bool logy = false;
+};
+
+// Runs tools/plot/plot_series.py on the table (DENSEBED_PLOT_DIR and DENSEBED_PYTHON override where the
+// script and the interpreter are; matplotlib is on Debian's /usr/bin/python3).
+void plotTable(const std::string& png, const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
+               const PlotSpec& spec) {
+    char tmpl[] = "/tmp/denseBed-plot-XXXXXX";
+    const int fd = ::mkstemp(tmpl);
+    if (fd < 0) throw an::AnalysisError("--plot: cannot create a temporary file in /tmp");
+    ::close(fd);
+    const std::string csv = tmpl;
+    {
+        an::output::CsvWriter w(csv, header);
+        for (const auto& r : rows) w.row(r);
+    }
+    const char* dirEnv = std::getenv("DENSEBED_PLOT_DIR");
+    const std::string script = std::string(dirEnv ? dirEnv : DENSEBED_PLOT_DIR) + "/plot_series.py";
+    const char* pyEnv = std::getenv("DENSEBED_PYTHON");
+    const std::string python = pyEnv ? pyEnv : (::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3");
+    std::string ys;
+    for (const auto& y : spec.y) ys += (ys.empty() ? "" : ",") + y;
+    std::vector<std::string> args{python, script, "--csv", csv, "--x", spec.x, "--y", ys, "--out", png, "--style", spec.style,
+                                  "--title", spec.title};
+    if (!spec.group.empty()) args.insert(args.end(), {"--group", spec.group});
+    if (!spec.xlabel.empty()) args.insert(args.end(), {"--xlabel", spec.xlabel});
+    if (!spec.ylabel.empty()) args.insert(args.end(), {"--ylabel", spec.ylabel});
+    if (spec.logy) args.push_back("--logy");
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    int status = 0;
+    const int spawned = ::posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
+    if (spawned == 0) ::waitpid(pid, &status, 0);
+    std::remove(csv.c_str());
+    if (spawned != 0) throw an::AnalysisError("--plot " + png + ": cannot run " + python + " (set DENSEBED_PYTHON to a python3 with matplotlib)");
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw an::AnalysisError("--plot " + png + ": " + script + " failed" +
+                                (WIFEXITED(status) && WEXITSTATUS(status) == 3
+                                     ? " (matplotlib missing for " + python + ": install python3-matplotlib, or set DENSEBED_PYTHON)"
+                                     : " (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")") +
+                                "; the tables and other outputs are complete");
+}
+
+// The table on stdout, as CSV in --out, as an HDF5 series in --h5, and as a plot in --plot.
 class Output {
 public:
-    Output(const CliArgs& a, std::vector<std::string> header) : table_(header), csv_(a.flag("csv")) {
+    Output(const CliArgs& a, std::vector<std::string> header) : header_(header), table_(header), csv_(a.flag("csv")) {
         if (a.has("out")) file_ = std::make_unique<an::output::CsvWriter>(a.word("out", ""), header);
+        if (a.has("h5")) h5_ = std::make_unique<an::output::Hdf5SeriesWriter>(a.word("h5", ""), header);
+        if (a.has("plot")) plot_ = a.word("plot", "");
     }
     void row(std::vector<std::string> r) {
         if (file_) file_->row(r);
+        if (h5_) h5_->row(r);
+        if (!plot_.empty()) rows_.push_back(r);
         table_.addRow(std::move(r));
     }
     void print() const { table_.print(csv_); }
+    // After print(): the plot, when --plot was given.
+    void plot(const PlotSpec& spec) const {
+        if (!plot_.empty()) plotTable(plot_, header_, rows_, spec);
+    }
 
 private:
+    std::vector<std::string> header_;
     Table table_;
     bool csv_;
     std::unique_ptr<an::output::CsvWriter> file_;
+    std::unique_ptr<an::output::Hdf5SeriesWriter> h5_;
+    std::string plot_;
+    std::vector<std::vector<std::string>> rows_;
 };
+
+// --h5 out.h5: the cell fields go to out.xmf and out.fields/ next to it.
+std::unique_ptr<an::output::Hdf5FieldSeriesWriter> fieldWriter(const CliArgs& a) {
+    if (!a.has("h5")) return nullptr;
+    std::string stem = a.word("h5", "");
+    if (stem.size() > 3 && stem.substr(stem.size() - 3) == ".h5") stem.resize(stem.size() - 3);
+    return std::make_unique<an::output::Hdf5FieldSeriesWriter>(stem);
+}
+
+const char* outputOptionsHelp =
+    "  --h5 f.h5      also write the table as an HDF5 series (/series/<column>), rewritten per row\n"
+    "  --plot f.png   plot the series (matplotlib, tools/plot/plot_series.py)\n";
 
 // Progress on a terminal only (stderr), for jobs over a few seconds.
 class Progress {
@@ -194,6 +290,10 @@ public:
     explicit Progress(const std::string& what) : what_(what), tty_(::isatty(2)) {}
     void tick(std::size_t done, std::size_t files, std::size_t file) {
         if (tty_ && done % 20 == 0) std::fprintf(stderr, "\r%s: %zu snapshots (file %zu/%zu)", what_.c_str(), done, file, files);
+    }
+    // One file per snapshot (fields, images).
+    void tick(std::size_t done, std::size_t files) {
+        if (tty_ && (done % 5 == 0 || done == files)) std::fprintf(stderr, "\r%s: %zu/%zu files", what_.c_str(), done, files);
     }
     ~Progress() {
         if (tty_) std::fprintf(stderr, "\r\033[K");
@@ -236,9 +336,9 @@ void forEachSnapshot(const std::vector<std::string>& files, rd::DumpColumns cols
 
 int heights(int argc, char** argv) {
     auto p = parse("analyse heights", argc, argv, {"csv", "help"});
-    if (p.args->flag("help")) return std::cout << heightsHelp, 0;
+    if (p.args->flag("help")) return std::cout << heightsHelp << outputOptionsHelp, 0;
     const CliArgs& a = *p.args;
-    a.rejectUnknown({"axis", "bottom", "dt", "out"});
+    a.rejectUnknown({"axis", "bottom", "dt", "out", "h5", "plot"});
     requireFiles("analyse heights", p);
     q::HeightCalculator calc(heightOptions(a));
     std::unique_ptr<Output> out;
@@ -259,15 +359,20 @@ int heights(int argc, char** argv) {
         out->row(row);
     });
     out->print();
+    PlotSpec plot{a.has("dt") ? "time[s]" : "timestep", {"<h>[m]"}};
+    for (int t : typeList) plot.y.push_back("<h_" + std::to_string(t) + ">[m]");
+    plot.ylabel = "average height [m]";
+    plot.title = "average particle height (Eq. 2.38)";
+    out->plot(plot);
     return 0;
 }
 
 int segregation(int argc, char** argv) {
     const std::string cmd = "analyse segregation";
     auto p = parse(cmd, argc, argv, {"csv", "help"});
-    if (p.args->flag("help")) return std::cout << segregationHelp, 0;
+    if (p.args->flag("help")) return std::cout << segregationHelp << outputOptionsHelp, 0;
     const CliArgs& a = *p.args;
-    a.rejectUnknown({"axis", "bottom", "dt", "out", "small", "medium", "large", "xsmall", "x", "window"});
+    a.rejectUnknown({"axis", "bottom", "dt", "out", "h5", "plot", "small", "medium", "large", "xsmall", "x", "window"});
     requireFiles(cmd, p);
     const std::vector<int> small = types(a, "small", cmd), large = types(a, "large", cmd);
     const bool ternary = a.has("medium");
@@ -318,15 +423,19 @@ int segregation(int argc, char** argv) {
         std::cout << "# segregation rate d" << (ternary ? "s_A" : "s") << "/dt = " << fmt(rate) << (a.has("dt") ? " 1/s" : " 1/timestep")
                   << " over [" << fmt(w[0]) << ", " << fmt(w[1]) << "]\n";
     }
+    PlotSpec plot{header[0], ternary ? std::vector<std::string>{"s_A", "s_B"} : std::vector<std::string>{"s"}};
+    plot.ylabel = "segregation index";
+    plot.title = ternary ? "ternary segregation (Eqs. 6.9-6.14)" : "binary segregation index (Eq. 2.40)";
+    out.plot(plot);
     return 0;
 }
 
 int temperature(int argc, char** argv) {
     const std::string cmd = "analyse temperature";
     auto p = parse(cmd, argc, argv, {"csv", "help"});
-    if (p.args->flag("help")) return std::cout << temperatureHelp, 0;
+    if (p.args->flag("help")) return std::cout << temperatureHelp << outputOptionsHelp, 0;
     const CliArgs& a = *p.args;
-    a.rejectUnknown({"grid", "bounds", "density", "dt", "out"});
+    a.rejectUnknown({"grid", "bounds", "density", "dt", "out", "h5", "plot"});
     requireFiles(cmd, p);
     q::TemperatureOptions o;
     auto g = a.numbers("grid", {1, 1, 1});
@@ -341,22 +450,43 @@ int temperature(int argc, char** argv) {
     o.density = a.number("density", 2526.0);
     Output out(a, {a.has("dt") ? "time[s]" : "timestep", "type", "N", "theta_local[J]", "theta_local[m2/s2]", "theta_global[J]",
                    "theta_global[m2/s2]"});
+    auto fields = fieldWriter(a);
     forEachSnapshot(p.files, rd::DumpColumns{false, true, true, true}, "temperature", [&](const rd::ParticleSnapshot& s) {
         auto T = q::granularTemperature(s, o);
         for (const auto& kv : T.species)
             out.row({timeOf(a, s.timestep), std::to_string(kv.first), std::to_string(kv.second.count), fmt(kv.second.localJ),
                      fmt(kv.second.localM2s2), fmt(kv.second.globalJ), fmt(kv.second.globalM2s2)});
+        if (fields) {
+            // The local temperature per cell of the user grid (NaN where a species is absent).
+            an::output::RectilinearGrid g;
+            std::vector<double>* edges[3] = {&g.x, &g.y, &g.z};
+            for (int k = 0; k < 3; ++k) {
+                const auto b = o.boundsFromBox ? s.box[k] : o.bounds[k];
+                for (int c = 0; c <= o.cells[k]; ++c) edges[k]->push_back(b[0] + (b[1] - b[0]) * c / o.cells[k]);
+            }
+            std::vector<std::pair<std::string, std::vector<double>>> f;
+            for (const auto& kv : T.species) {
+                f.emplace_back("theta_" + std::to_string(kv.first) + "[J]", kv.second.cellJ);
+                f.emplace_back("theta_" + std::to_string(kv.first) + "[m2/s2]", kv.second.cellM2s2);
+            }
+            fields->snapshot(a.has("dt") ? static_cast<double>(s.timestep) * a.number("dt") : static_cast<double>(s.timestep), g, f);
+        }
     });
     out.print();
+    PlotSpec plot{a.has("dt") ? "time[s]" : "timestep", {"theta_local[m2/s2]", "theta_global[m2/s2]"}, "type"};
+    plot.ylabel = "granular temperature [m2/s2]";
+    plot.title = "granular temperature, local and global (Eqs. 2.41-2.44)";
+    plot.logy = true;
+    out.plot(plot);
     return 0;
 }
 
 int bubbles(int argc, char** argv) {
     const std::string cmd = "analyse bubbles";
     auto p = parse(cmd, argc, argv, {"csv", "help"});
-    if (p.args->flag("help")) return std::cout << bubblesHelp, 0;
+    if (p.args->flag("help")) return std::cout << bubblesHelp << outputOptionsHelp, 0;
     const CliArgs& a = *p.args;
-    a.rejectUnknown({"mesh", "grid", "axes", "contour", "orifice", "p", "min-area", "out"});
+    a.rejectUnknown({"mesh", "grid", "axes", "contour", "orifice", "p", "min-area", "out", "h5", "plot"});
     requireFiles(cmd, p);
     if (a.has("mesh") == a.has("grid")) throw UsageError("denseBed " + cmd + ": give one of --mesh dir or --grid nx,ny,x0,x1,y0,y1");
     std::optional<rd::MeshGrid2D> meshGrid;
@@ -388,7 +518,21 @@ int bubbles(int argc, char** argv) {
     const double minArea = a.number("min-area", 0.0);
     Output out(a, {"time[s]", "bubble", "cells", "area[m2]", "D_eq[m]", "x_c[m]", "y_c[m]", "<dP/dn>[Pa/m]", "orifice"});
     q::DetachmentTracker tracker;
+    auto fields = fieldWriter(a);
+    an::output::RectilinearGrid fieldGrid;
+    if (fields) {
+        // The plane axes become x, y of the XDMF grid; the depth is nominal (one cell as thick as the
+        // smallest in-plane cell).
+        fieldGrid.x = grid.xEdges;
+        fieldGrid.y = grid.yEdges;
+        double d = 1e300;
+        for (int i = 0; i < grid.nx(); ++i) d = std::min(d, grid.dx(i));
+        for (int j = 0; j < grid.ny(); ++j) d = std::min(d, grid.dy(j));
+        fieldGrid.z = {-0.5 * d, 0.5 * d};
+    }
+    Progress progress("bubbles");
     for (const std::string& file : p.files) {
+        progress.tick(static_cast<std::size_t>(&file - p.files.data()) + 1, p.files.size());
         const double t = rd::foamTimeOfField(file);
         auto toGrid = [&](const std::string& path) {
             auto v = rd::readFoamScalarField(path).forCells(nCells, path);
@@ -405,24 +549,44 @@ int bubbles(int argc, char** argv) {
                      fmt(b.centroidY), fmt(b.meanNormalPressureGradient), b.touchesOrifice ? "yes" : "no"});
         }
         if (!o.orificeCells.empty()) tracker.add(t, f);
+        if (fields) {
+            std::vector<double> label(f.label.begin(), f.label.end());
+            std::vector<std::pair<std::string, std::vector<double>>> fl{{file.substr(file.find_last_of('/') + 1), eps}, {"bubble", label}};
+            if (a.has("p")) fl.emplace_back(a.word("p", "p"), pressure);
+            fields->snapshot(t, fieldGrid, fl);
+        }
     }
     out.print();
     for (const auto& d : tracker.detachments())
         std::cout << "# detachment at t = " << fmt(d.time) << " s (attached at " << fmt(d.previousTime) << " s), D_eq = "
                   << fmt(d.bubble.equivalentDiameter) << " m\n";
     if (!o.orificeCells.empty() && tracker.detachments().empty()) std::cout << "# no detachment in these frames\n";
+    PlotSpec plot{"time[s]", {"D_eq[m]"}};
+    plot.style = "points";
+    plot.ylabel = "bubble equivalent diameter [m]";
+    plot.title = "bubbles at eps = " + fmt(o.contour) + " (D_eq = sqrt(4A/pi))";
+    out.plot(plot);
     return 0;
 }
 
 int spectrum(int argc, char** argv) {
     const std::string cmd = "analyse spectrum";
     auto p = parse(cmd, argc, argv, {"csv", "help"});
-    if (p.args->flag("help")) return std::cout << spectrumHelp, 0;
+    if (p.args->flag("help")) return std::cout << spectrumHelp << outputOptionsHelp, 0;
     const CliArgs& a = *p.args;
-    a.rejectUnknown({"time", "column", "from", "out"});
+    a.rejectUnknown({"time", "column", "from", "out", "h5", "plot"});
     requireFiles(cmd, p);
     if (p.files.size() != 1) throw UsageError("denseBed " + cmd + ": expected one CSV file");
-    auto table = an::output::readCsv(p.files[0]);
+    // A CSV table, or an HDF5 series written by --h5.
+    const std::string& in = p.files[0];
+    an::output::CsvTable table;
+    if (in.size() > 3 && in.substr(in.size() - 3) == ".h5") {
+        auto h = an::output::readHdf5Series(in);
+        table.header = h.header;
+        table.columns = h.columns;
+    } else {
+        table = an::output::readCsv(in);
+    }
     const auto& tAll = table.column(a.word("time", "0"));
     const auto& xAll = table.column(a.word("column", "1"));
     const double from = a.number("from", -1e300);
@@ -434,23 +598,34 @@ int spectrum(int argc, char** argv) {
         }
     const double dt = q::uniformInterval(t);
     auto s = q::amplitudeSpectrum(x, dt);
+    std::vector<std::vector<std::string>> spectrumRows;
+    for (std::size_t k = 0; k < s.frequency.size(); ++k) spectrumRows.push_back({fmt(s.frequency[k], 10), fmt(s.amplitude[k], 10)});
+    const std::vector<std::string> spectrumHeader{"frequency[Hz]", "amplitude"};
     if (a.has("out")) {
-        an::output::CsvWriter w(a.word("out", ""), {"frequency[Hz]", "amplitude"});
+        an::output::CsvWriter w(a.word("out", ""), spectrumHeader);
         for (std::size_t k = 0; k < s.frequency.size(); ++k) w.row(std::vector<double>{s.frequency[k], s.amplitude[k]});
     }
+    if (a.has("h5")) an::output::Hdf5SeriesWriter(a.word("h5", ""), spectrumHeader).rows(spectrumRows);
     Table tab({"samples", "dt[s]", "df[Hz]", "f_dominant[Hz]", "f_refined[Hz]", "amplitude"});
     tab.addRow({std::to_string(x.size()), fmt(dt), fmt(s.frequency[1]), fmt(s.dominantFrequency), fmt(s.refinedFrequency),
                 fmt(s.dominantAmplitude)});
     tab.print(a.flag("csv"));
+    if (a.has("plot")) {
+        PlotSpec plot{"frequency[Hz]", {"amplitude"}};
+        plot.title = "amplitude spectrum, dominant " + fmt(s.refinedFrequency) + " Hz";
+        plotTable(a.word("plot", ""), spectrumHeader, spectrumRows, plot);
+    }
     return 0;
 }
 
 int diaCommand(int argc, char** argv) {
     const std::string cmd = "analyse dia";
-    auto p = parse(cmd, argc, argv, {"csv", "help"});
+    auto p = parse(cmd, argc, argv, {"csv", "help", "bubbles"});
     if (p.args->flag("help")) return std::cout << diaHelp, 0;
     const CliArgs& a = *p.args;
-    a.rejectUnknown({"small", "large", "medium", "cell", "scale", "crop", "xsmall", "calibration", "abc", "classes", "out"});
+    a.rejectUnknown({"small", "large", "medium", "cell", "scale", "crop", "xsmall", "calibration", "abc", "classes", "out", "h5",
+                     "bubble-window", "bubble-seed", "bubble-edge", "bubble-void", "bubble-min", "bubble-image", "ternary-small",
+                     "ternary-large"});
     requireFiles(cmd, p);
     std::vector<an::dia::ColourClass> classes = an::dia::table32Classes();
     if (a.has("classes")) {
@@ -475,10 +650,17 @@ int diaCommand(int argc, char** argv) {
         o.cropBottom = static_cast<int>(c[3]);
     }
     std::optional<an::dia::BinaryCalibration> cal;
+    std::optional<an::dia::TernaryCalibration> ternaryCal;
     const std::string kind = a.word("calibration", "none");
-    if (kind != "none") {
+    if (kind == "ternary") {
+        if (!a.has("medium")) throw UsageError("denseBed " + cmd + ": --calibration ternary needs --medium");
+        ternaryCal.emplace();
+        if (a.has("ternary-small")) ternaryCal->small = an::dia::parseSpeciesFit(a.word("ternary-small", ""), true);
+        if (a.has("ternary-large")) ternaryCal->large = an::dia::parseSpeciesFit(a.word("ternary-large", ""), false);
+    } else if (kind != "none") {
         if (kind != "text" && kind != "alternative")
-            throw UsageError("denseBed " + cmd + ": --calibration expects none, text or alternative, got '" + kind + "'");
+            throw UsageError("denseBed " + cmd + ": --calibration expects none, text, alternative or ternary, got '" + kind + "'");
+        if (a.has("medium")) throw UsageError("denseBed " + cmd + ": with --medium the calibration is 'ternary', got '" + kind + "'");
         cal.emplace();
         cal->form = kind == "text" ? an::dia::BinaryCalibration::Form::Text : an::dia::BinaryCalibration::Form::Alternative;
         auto abc = a.numbers("abc", {0.45, -5.97, 0.8});
@@ -491,18 +673,81 @@ int diaCommand(int argc, char** argv) {
     const int large = an::dia::classIndex(classes, a.word("large", "blue"));
     const bool ternary = a.has("medium");
     const int medium = ternary ? an::dia::classIndex(classes, a.word("medium", "")) : -1;
-    Output out(a, ternary ? std::vector<std::string>{"image", "<h_s>", "<h_m>", "<h_l>", "x_s", "x_m", "x_l", "s_A", "s_B"}
-                          : std::vector<std::string>{"image", "cells", "<h_small>", "<h_large>", "x_large", "s"});
-    for (const std::string& file : p.files) {
-        auto g = an::dia::analyseImage(rd::readImage(file), classes, o);
+    const bool removeBubbles = a.flag("bubbles");
+    an::dia::BubbleRemovalOptions bo;
+    bo.window = static_cast<int>(a.number("bubble-window", bo.window));
+    bo.seedFraction = a.number("bubble-seed", bo.seedFraction);
+    bo.edgeFraction = a.number("bubble-edge", bo.edgeFraction);
+    bo.voidValue = a.number("bubble-void", bo.voidValue);
+    bo.minPixels = static_cast<std::size_t>(std::max(0.0, a.number("bubble-min", 0.0)));
+    for (const char* k : {"bubble-window", "bubble-seed", "bubble-edge", "bubble-void", "bubble-min", "bubble-image"})
+        if (a.has(k) && !removeBubbles) throw UsageError("denseBed " + cmd + ": --" + k + " needs --bubbles");
+    std::vector<std::string> header = ternary ? std::vector<std::string>{"image", "<h_s>", "<h_m>", "<h_l>", "x_s", "x_m", "x_l", "s_A", "s_B"}
+                                              : std::vector<std::string>{"image", "cells", "<h_small>", "<h_large>", "x_large", "s"};
+    if (removeBubbles) header.insert(header.end(), {"bubbles", "bubble_area[px]"});
+    Output out(a, header);
+    auto fields = fieldWriter(a);
+    Progress progress("dia");
+    for (std::size_t n = 0; n < p.files.size(); ++n) {
+        progress.tick(n + 1, p.files.size());
+        const std::string& file = p.files[n];
+        const auto image = rd::readImage(file);
+        std::optional<an::dia::BubbleMask> mask;
+        if (removeBubbles) {
+            mask = an::dia::detectImageBubbles(image, classes, o, bo);
+            if (a.has("bubble-image")) {
+                std::string path = a.word("bubble-image", "");
+                if (p.files.size() > 1) {
+                    const auto dot = path.find_last_of('.');
+                    path = path.substr(0, dot) + "_" + std::to_string(n) + (dot == std::string::npos ? "" : path.substr(dot));
+                }
+                rd::Image shown(mask->width, mask->height);
+                for (int y = 0; y < mask->height; ++y)
+                    for (int x = 0; x < mask->width; ++x)
+                        if (!mask->at(mask->left + x, mask->top + y))
+                            std::copy_n(image.pixel(mask->left + x, mask->top + y), 3, shown.pixel(x, y));
+                rd::writePng(path, shown);
+            }
+        }
+        auto g = an::dia::analyseImage(image, classes, o, mask ? &*mask : nullptr);
+        std::vector<std::string> row;
         if (ternary) {
-            auto r = an::dia::diaTernarySegregation(g, small, medium, large);
-            out.row({file, fmt(r.meanHeightSmall), fmt(r.meanHeightMedium), fmt(r.meanHeightLarge), fmt(r.xSmall), fmt(r.xMedium),
-                     fmt(r.xLarge), fmt(r.sA), fmt(r.sB)});
+            auto r = an::dia::diaTernarySegregation(g, small, medium, large, -1.0, -1.0, -1.0, ternaryCal);
+            row = {file, fmt(r.meanHeightSmall), fmt(r.meanHeightMedium), fmt(r.meanHeightLarge), fmt(r.xSmall), fmt(r.xMedium),
+                   fmt(r.xLarge), fmt(r.sA), fmt(r.sB)};
+            if (r.clippedCells)
+                std::cerr << "denseBed " << cmd << ": " << file << ": " << r.clippedCells
+                          << " cells with calibrated x_s + x_l > 1 were scaled to sum to 1 (check the ternary fits)\n";
         } else {
             auto r = an::dia::diaBinarySegregation(g, small, large, cal, a.number("xsmall", -1.0));
-            out.row({file, std::to_string(g.columns) + "x" + std::to_string(g.rows), fmt(r.meanHeightSmall), fmt(r.meanHeightLarge),
-                     fmt(r.overallLargeFraction), fmt(r.s)});
+            row = {file, std::to_string(g.columns) + "x" + std::to_string(g.rows), fmt(r.meanHeightSmall), fmt(r.meanHeightLarge),
+                   fmt(r.overallLargeFraction), fmt(r.s)};
+        }
+        if (mask) row.insert(row.end(), {std::to_string(mask->areas.size()), std::to_string(mask->pixels)});
+        out.row(row);
+        if (fields) {
+            // Cells in metres from the bottom-left of the crop (heights as in the table).
+            an::output::RectilinearGrid fg;
+            for (int i = 0; i <= g.columns; ++i)
+                fg.x.push_back((i < g.columns ? g.cells[static_cast<std::size_t>(i)].left : g.cells[static_cast<std::size_t>(g.columns - 1)].right) -
+                               o.cropLeft);
+            const int bottom = o.cropBottom < 0 ? image.height : o.cropBottom;
+            for (int j = 0; j <= g.rows; ++j)
+                fg.y.push_back(bottom - (j < g.rows ? g.cells[static_cast<std::size_t>(j * g.columns)].bottom
+                                                    : g.cells[static_cast<std::size_t>((g.rows - 1) * g.columns)].top));
+            for (auto* v : {&fg.x, &fg.y})
+                for (double& e : *v) e *= o.metresPerPixel;
+            fg.z = {0.0, o.cellWidth * o.metresPerPixel};
+            std::vector<double> V, B;
+            std::vector<std::vector<double>> xApp(g.classNames.size());
+            for (const auto& c : g.cells) {
+                V.push_back(static_cast<double>(c.particlePixels));
+                B.push_back(static_cast<double>(c.bubblePixels));
+                for (std::size_t k = 0; k < xApp.size(); ++k) xApp[k].push_back(c.apparentFraction(k));
+            }
+            std::vector<std::pair<std::string, std::vector<double>>> fl{{"particlePixels", V}, {"bubblePixels", B}};
+            for (std::size_t k = 0; k < xApp.size(); ++k) fl.emplace_back("x_app_" + g.classNames[k], xApp[k]);
+            fields->snapshot(static_cast<double>(n), fg, fl);
         }
     }
     out.print();
