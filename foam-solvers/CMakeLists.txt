@@ -45,7 +45,21 @@ target_link_libraries(denseFoamModels PUBLIC
 # (alphaMinFriction, ...) are the only ones left on our own code.
 target_compile_options(denseFoamModels PRIVATE -Wno-unused-parameter)
 
+# libdenseBoundaryConditions: boundary conditions of the thesis cases (orificeInletVelocity: the
+# chapter-4 background inlet plus a timed orifice jet), linked into the three solvers below.
+add_library(denseBoundaryConditions SHARED
+  src/boundaryConditions/orificeInletVelocity/orificeInletVelocityFvPatchVectorField.C)
+target_include_directories(denseBoundaryConditions PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/boundaryConditions/orificeInletVelocity)
+target_link_libraries(denseBoundaryConditions PUBLIC OpenFOAM::core)
+target_compile_options(denseBoundaryConditions PRIVATE -Wno-unused-parameter -Wno-old-style-cast)
+
 # denseDemFoam: CFD-DEM with LIGGGHTS in the same process.
 add_subdirectory(denseDemFoam)
 add_subdirectory(denseTfmFoam)
 add_subdirectory(denseMfmFoam)
+
+# The thesis boundary conditions are available in every solver without a libs () entry.
+foreach(_solver denseDemFoam denseTfmFoam denseMfmFoam)
+  target_link_libraries(${_solver} PRIVATE denseBoundaryConditions)
+endforeach()

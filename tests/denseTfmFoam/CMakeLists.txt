@@ -20,3 +20,7 @@ set_tests_properties(denseTfmFoam.massConservation denseTfmFoam.haffCooling dens
 add_test(NAME denseTfmFoam.restart COMMAND ${_d}/run_restart.sh ${_bin})
 set_tests_properties(denseTfmFoam.restart PROPERTIES LABELS "foam;tfm;solver"
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)
+# Chapter-4 injection (orificeInletVelocity): inlet flux exact, one bubble of alpha.solids < 0.2.
+add_test(NAME denseTfmFoam.injectionBubble COMMAND ${_d}/run_injection.sh ${_bin})
+set_tests_properties(denseTfmFoam.injectionBubble PROPERTIES LABELS "foam;tfm;solver"
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 120)

@@ -97,6 +97,7 @@ const char* bubblesHelp =
     "  --grid g         or a blockMesh-ordered uniform grid: nx,ny,x0,x1,y0,y1\n"
     "  --axes h,v       horizontal and vertical axes of the mesh (default x,y)\n"
     "  --contour e      eps_b (default 0.8)\n"
+    "  --solids-fraction  the fields are solids fractions (alpha.solids): eps = 1 - value\n"
     "  --orifice a,b    orifice: bottom-row cells with centre x in [a, b] [m] (detachment)\n"
     "  --p name         pressure field in the same time directory (for dP/dn), e.g. p\n"
     "  --min-area A     drop bubbles smaller than A [m^2] from the table (default 0)\n"
@@ -483,7 +484,7 @@ int temperature(int argc, char** argv) {
 
 int bubbles(int argc, char** argv) {
     const std::string cmd = "analyse bubbles";
-    auto p = parse(cmd, argc, argv, {"csv", "help"});
+    auto p = parse(cmd, argc, argv, {"csv", "help", "solids-fraction"});
     if (p.args->flag("help")) return std::cout << bubblesHelp << outputOptionsHelp, 0;
     const CliArgs& a = *p.args;
     a.rejectUnknown({"mesh", "grid", "axes", "contour", "orifice", "p", "min-area", "out", "h5", "plot"});
@@ -539,6 +540,8 @@ int bubbles(int argc, char** argv) {
             return meshGrid ? meshGrid->toGrid(v) : v;
         };
         auto eps = toGrid(file);
+        if (a.flag("solids-fraction"))
+            for (double& e : eps) e = 1.0 - e;
         std::vector<double> pressure;
         if (a.has("p")) pressure = toGrid(file.substr(0, file.find_last_of('/') + 1) + a.word("p", "p"));
         auto f = q::detectBubbles(grid, eps, o, a.has("p") ? &pressure : nullptr);
