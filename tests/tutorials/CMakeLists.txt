@@ -12,3 +12,7 @@ endforeach()
 add_test(NAME tutorial.ch4-bubble-dem.smoke COMMAND ${_tut}/ch4-bubble-dem/Allrun --smoke)
 set_tests_properties(tutorial.ch4-bubble-dem.smoke PROPERTIES LABELS "tutorial;foam" TIMEOUT 600 RUN_SERIAL TRUE
                      PASS_REGULAR_EXPRESSION "smoke\\): PASS" FAIL_REGULAR_EXPRESSION "FAIL")
+# ch4-bubble-tfm prints PASS or FAIL for its smoke pipeline.
+add_test(NAME tutorial.ch4-bubble-tfm.smoke COMMAND ${_tut}/ch4-bubble-tfm/Allrun --smoke)
+set_tests_properties(tutorial.ch4-bubble-tfm.smoke PROPERTIES LABELS "tutorial;foam" TIMEOUT 600 RUN_SERIAL TRUE
+                     PASS_REGULAR_EXPRESSION "smoke\\): PASS" FAIL_REGULAR_EXPRESSION "FAIL")
