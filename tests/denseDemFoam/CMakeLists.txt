@@ -6,7 +6,13 @@ add_test(NAME denseDemFoam.singleParticleSettling
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_settling.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 add_test(NAME denseDemFoam.packedBedErgun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_packed_bed.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 0.2 0.5 1.0)
-set_tests_properties(denseDemFoam.singleParticleSettling denseDemFoam.packedBedErgun PROPERTIES
+# Binary packed bed: the polydisperse drag gets the local Sauter mean (run_packed_bed_binary.sh).
+add_test(NAME denseDemFoam.packedBedBinarySauter
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_packed_bed_binary.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --against-plain 0.2)
+add_test(NAME denseDemFoam.packedBedBinaryBeetstra
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_packed_bed_binary.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} BeetstraPolydisperse 0.2 1.0)
+set_tests_properties(denseDemFoam.singleParticleSettling denseDemFoam.packedBedErgun
+                     denseDemFoam.packedBedBinarySauter denseDemFoam.packedBedBinaryBeetstra PROPERTIES
                      LABELS "foam;cfdDem;solver" PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL"
                      TIMEOUT 300)
 add_test(NAME denseDemFoam.badInputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_inputs.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
