@@ -66,6 +66,17 @@ for v in velocities:
     if cpu:
         summary.append((f"cpu_U{v}", "%.1f" % cpu[-1], "s"))
 
+# Wall time of each run (Allrun's timing.csv; the chunks of a resumed run are added up).
+timing = os.path.join(run, "timing.csv")
+if os.path.exists(timing):
+    walls = {}
+    for line in open(timing):
+        name, _, sec = line.strip().partition(",")
+        if name.startswith("U") and sec:
+            walls[name[1:]] = walls.get(name[1:], 0.0) + float(sec)
+    for v in velocities:
+        if v in walls:
+            summary.append((f"wall_time_{v}", "%.0f" % walls[v], "s"))
 mesh = open(os.path.join(run, f"U{velocities[0]}", "system", "blockMeshDict")).read() if series else ""
 cells = re.search(r"\((\d+) (\d+) 1\)", mesh)
 if cells:
