@@ -46,12 +46,15 @@ target_link_libraries(denseFoamModels PUBLIC
 target_compile_options(denseFoamModels PRIVATE -Wno-unused-parameter)
 
 # libdenseBoundaryConditions: boundary conditions of the thesis cases (orificeInletVelocity: the
-# chapter-4 background inlet plus a timed orifice jet), linked into the three solvers below.
+# chapter-4 background inlet plus a timed orifice jet; johnsonJacksonSlip: the solids partial-slip
+# wall of the TFM), linked into the three solvers below.
 add_library(denseBoundaryConditions SHARED
-  src/boundaryConditions/orificeInletVelocity/orificeInletVelocityFvPatchVectorField.C)
+  src/boundaryConditions/orificeInletVelocity/orificeInletVelocityFvPatchVectorField.C
+  src/boundaryConditions/johnsonJacksonSlip/johnsonJacksonSlipFvPatchVectorField.C)
 target_include_directories(denseBoundaryConditions PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/boundaryConditions/orificeInletVelocity)
-target_link_libraries(denseBoundaryConditions PUBLIC OpenFOAM::core)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/boundaryConditions/orificeInletVelocity
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/boundaryConditions/johnsonJacksonSlip)
+target_link_libraries(denseBoundaryConditions PUBLIC OpenFOAM::core denseBed::closures)
 target_compile_options(denseBoundaryConditions PRIVATE -Wno-unused-parameter -Wno-old-style-cast)
 
 # denseDemFoam: CFD-DEM with LIGGGHTS in the same process.

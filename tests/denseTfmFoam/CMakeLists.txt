@@ -24,3 +24,7 @@ set_tests_properties(denseTfmFoam.restart PROPERTIES LABELS "foam;tfm;solver"
 add_test(NAME denseTfmFoam.injectionBubble COMMAND ${_d}/run_injection.sh ${_bin})
 set_tests_properties(denseTfmFoam.injectionBubble PROPERTIES LABELS "foam;tfm;solver"
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 120)
+# Johnson-Jackson partial-slip solids walls: specularity 0 = slip bitwise, 0 < u_w/u_c < 1 otherwise.
+add_test(NAME denseTfmFoam.johnsonJacksonWalls COMMAND ${_d}/run_jj_walls.sh ${_bin})
+set_tests_properties(denseTfmFoam.johnsonJacksonWalls PROPERTIES LABELS "foam;tfm;solver"
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)
