@@ -41,7 +41,7 @@ cfdDemCoupling coupling(mesh, runTime);
 const dimensionedScalar rhoGas("rhoGas", dimDensity, coupling.gasDensity());
 const dimensionedScalar nuGas("nuGas", dimViscosity, coupling.gasViscosity()/coupling.gasDensity());
 
-coupling.mapParticles(alpha, Ksl, Us);
+#include "mapParticles.H"
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
 surfaceScalarField alphaPhi("alphaPhi", alphaf*phi);
 

@@ -68,7 +68,7 @@ int main(int argc, char *argv[])
 
         // Particles -> cells: void fraction, Ksl, Us at the new particle state.
         alpha.storeOldTime();
-        coupling.mapParticles(alpha, Ksl, Us);
+        #include "mapParticles.H"
         alphaf = fvc::interpolate(alpha);
         alphaPhi = alphaf*phi;
 

@@ -1,20 +1,26 @@
 #include "coupling/DemBridge.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 #include "registerStyles.h"
 #include "styles/fix_drag_dense.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
 #include "update.h"
+#include "variable.h"
 
 namespace denseBed::liggghts {
 
@@ -55,6 +61,96 @@ std::string temporaryName(const std::string& path) {
     const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
     return dir + ".tmp." + name;
 }
+// Particles created overlapping (each other or the faces of the box) are pushed apart by the contact
+// force of the overlap at the first DEM steps: at 20% of the diameter, at ~10 m/s, through the walls and
+// out of the gas mesh. The largest relative overlap allowed at creation is 1% of the smaller diameter
+// (a bed settled under gravity overlaps by ~1e-5 d), or the script's ${maxInitialOverlap}.
+// Serial check of the local particles (the coupling runs serial).
+void checkCreatedOverlaps(LAMMPS_NS::LAMMPS* lmp, const std::string& script) {
+    using LAMMPS_NS::Atom;
+    Atom* atom = lmp->atom;
+    const int n = atom->nlocal;
+    if (n == 0 || !atom->radius) return;
+    double allowed = 0.01;
+    const int v = lmp->input->variable->find(const_cast<char*>("maxInitialOverlap"));
+    if (v >= 0) {
+        const char* text = lmp->input->variable->retrieve(const_cast<char*>("maxInitialOverlap"));
+        char* end = nullptr;
+        allowed = text ? std::strtod(text, &end) : -1.0;
+        if (!text || end == text || !(allowed >= 0.0))
+            throw std::runtime_error("DEM: variable maxInitialOverlap of the LIGGGHTS script '" + script +
+                                     "' must be a number >= 0 (the overlap allowed at creation, relative to the "
+                                     "smaller diameter), got '" + (text ? text : "") + "'");
+    }
+    double** x = atom->x;
+    const double* r = atom->radius;
+    double rMax = 0.0;
+    for (int i = 0; i < n; ++i) rMax = std::max(rMax, r[i]);
+    const double h = 2.0 * rMax;
+    if (!(h > 0.0)) return;
+    const double* lo = lmp->domain->boxlo;
+    const double* hi = lmp->domain->boxhi;
+    auto key = [&](long a, long b, long c) { return (a * 73856093L) ^ (b * 19349663L) ^ (c * 83492791L); };
+    std::unordered_map<long, std::vector<int>> bins;
+    std::vector<long> cell(3 * static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        for (int d = 0; d < 3; ++d) cell[3 * i + d] = static_cast<long>(std::floor((x[i][d] - lo[d]) / h));
+        bins[key(cell[3 * i], cell[3 * i + 1], cell[3 * i + 2])].push_back(i);
+    }
+    double worst = 0.0, worstDelta = 0.0;
+    int wi = -1, wj = -1, wface = -1;
+    long pairs = 0;
+    for (int i = 0; i < n; ++i) {
+        for (int d = 0; d < 3; ++d) {   // the faces of the box (where the walls of the denseBed cases are)
+            if (lmp->domain->periodicity[d]) continue;  // no wall there
+            for (int side = 0; side < 2; ++side) {
+                const double gap = side ? hi[d] - x[i][d] : x[i][d] - lo[d];
+                const double delta = r[i] - gap;
+                if (delta > allowed * 2.0 * r[i]) ++pairs;
+                if (delta / (2.0 * r[i]) > worst) {
+                    worst = delta / (2.0 * r[i]);
+                    worstDelta = delta;
+                    wi = i, wj = -1, wface = 2 * d + side;
+                }
+            }
+        }
+        for (long a = -1; a <= 1; ++a)
+            for (long b = -1; b <= 1; ++b)
+                for (long c = -1; c <= 1; ++c) {
+                    auto it = bins.find(key(cell[3 * i] + a, cell[3 * i + 1] + b, cell[3 * i + 2] + c));
+                    if (it == bins.end()) continue;
+                    for (const int j : it->second) {
+                        if (j <= i) continue;
+                        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+                        const double delta = r[i] + r[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+                        const double rel = delta / (2.0 * std::min(r[i], r[j]));
+                        if (rel > allowed) ++pairs;
+                        if (rel > worst) {
+                            worst = rel;
+                            worstDelta = delta;
+                            wi = i, wj = j, wface = -1;
+                        }
+                    }
+                }
+    }
+    if (!(worst > allowed)) return;
+    std::ostringstream msg;
+    msg.precision(6);
+    if (wj >= 0)
+        msg << "DEM: particles " << atom->tag[wi] << " and " << atom->tag[wj] << " are created overlapping by "
+            << worstDelta << " m (" << 100.0 * worst << "% of the smaller diameter)";
+    else
+        msg << "DEM: particle " << atom->tag[wi] << " is created overlapping the box face " << "xyz"[wface / 2]
+            << " = " << (wface % 2 ? hi[wface / 2] : lo[wface / 2]) << " by " << worstDelta << " m ("
+            << 100.0 * worst << "% of its diameter)";
+    msg << "; " << pairs << " contacts overlap by more than " << 100.0 * allowed
+        << "%: their contact forces would blow the bed apart in the first DEM steps (particles through the "
+           "walls, out of the gas mesh). Remedy: create the particles without overlap in the LIGGGHTS script '"
+        << script << "' (a lattice spacing of at least the largest diameter, centres at least a radius from "
+                     "the walls, or an insertion fix), or allow it with 'variable maxInitialOverlap equal <fraction "
+                     "of the diameter>' there";
+    throw std::runtime_error(msg.str());
+}
 }  // namespace
 
 DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string& log, bool screen,
@@ -79,6 +175,14 @@ DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string
     lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), comm);
     registerStyles(lmp_);
     lmp_->input->file(script.c_str());
+    if (restartFile == "none") checkCreatedOverlaps(lmp_, script);
+    // LIGGGHTS cannot sort an empty box (its sort bin is half the neighbour cutoff, which comes from the
+    // largest radius: "Atom sorting has bin size = 0.0" at the first run). Sorting only speeds up the
+    // memory access, so a bed that starts without particles runs without it.
+    if (lmp_->atom->natoms == 0 && lmp_->atom->sortfreq > 0) {
+        command("atom_modify sort 0 0.0");
+        command("print 'denseDemFoam: no particles at the start: atom sorting off (LIGGGHTS cannot sort an empty box)'");
+    }
 }
 
 DemBridge::~DemBridge() { delete lmp_; }

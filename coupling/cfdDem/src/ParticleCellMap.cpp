@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "denseBed/cfdDem/CouplingClock.h"
 #include "denseBed/closures/core/Constants.h"
@@ -25,7 +26,11 @@ void ParticleCellMap::update(const ParticleArrays& p) {
         if (c < 0) {
             std::ostringstream msg;
             msg << "coupling: particle " << a << " at (" << x[0] << ", " << x[1] << ", " << x[2]
-                << ") is outside the gas mesh";
+                << ") is outside the gas mesh: created outside it, or it went through a wall or past the "
+                   "outlet. Remedy: create the particles inside the mesh, with the LIGGGHTS walls on the mesh "
+                   "boundary (a closed box for the particles); a particle through a wall was pushed into it "
+                   "by more than its radius (particles created overlapping, or too fast for the wall "
+                   "stiffness kn and the DEM timestep)";
             throw CouplingError(msg.str());
         }
         centreCell_[a] = c;
@@ -80,13 +85,22 @@ LimiterReport limitSolidsFraction(const MeshView& mesh, double maxSolids, double
     if (total > room) {
         std::ostringstream msg;
         msg << "coupling: the solids (" << total << " m^3) do not fit in the mesh at the maximum solids fraction "
-            << maxSolids << " (" << room << " m^3)";
+            << maxSolids << " (" << room << " m^3, 1 - minVoidFraction of the mesh volume). Remedy: fewer or "
+            << "smaller particles, a larger mesh, or a lower minVoidFraction in constant/couplingProperties";
         throw CouplingError(msg.str());
     }
+    // An excess below round-off of the cell's room is none: without this tolerance the last ulps of a
+    // filled cell were passed back and forth between full neighbours until maxSweeps (a "did not
+    // converge" stop of a bed that fits).
+    auto excessOf = [&](int c) {
+        const double cap = maxSolids * mesh.cellVolumes[c];
+        const double e = solid[c] - cap;
+        return e > 1e-12 * cap ? e : 0.0;
+    };
     for (report.sweeps = 0; report.sweeps < maxSweeps; ++report.sweeps) {
         bool moved = false;
         for (int c = 0; c < mesh.nCells; ++c) {
-            const double excess = solid[c] - maxSolids * mesh.cellVolumes[c];
+            const double excess = excessOf(c);
             if (excess <= 0.0) continue;
             double free = 0.0;
             for (int k = mesh.neighbourOffsets[c]; k < mesh.neighbourOffsets[c + 1]; ++k) {
@@ -107,9 +121,44 @@ LimiterReport limitSolidsFraction(const MeshView& mesh, double maxSolids, double
             report.movedVolume += share;
             moved = true;
         }
-        if (!moved) break;
+        if (!moved) return report;
     }
-    if (report.sweeps == maxSweeps) throw CouplingError("coupling: solids-fraction limiter did not converge");
+    // Not settled by the sweeps (a deep overfull bed: the excess diffuses slowly through full cells).
+    // Each remaining excess goes to the nearest cells with room, found breadth-first over face
+    // neighbours; the total fits (checked above), so only a mesh in disconnected parts can fail.
+    std::vector<int> seen(mesh.nCells, -1), queue;
+    for (int c = 0; c < mesh.nCells; ++c) {
+        double excess = excessOf(c);
+        if (excess <= 0.0) continue;
+        solid[c] -= excess;
+        report.movedVolume += excess;
+        queue.assign(1, c);
+        seen[c] = c;
+        for (std::size_t q = 0; q < queue.size() && excess > 0.0; ++q) {
+            const int cell = queue[q];
+            const double freeRoom = maxSolids * mesh.cellVolumes[cell] - solid[cell];
+            if (freeRoom > 0.0) {
+                const double put = std::min(freeRoom, excess);
+                solid[cell] += put;
+                excess -= put;
+            }
+            for (int k = mesh.neighbourOffsets[cell]; k < mesh.neighbourOffsets[cell + 1]; ++k) {
+                const int nb = mesh.neighbours[k];
+                if (seen[nb] != c) {
+                    seen[nb] = c;
+                    queue.push_back(nb);
+                }
+            }
+        }
+        if (excess > 1e-12 * maxSolids * mesh.cellVolumes[c]) {
+            std::ostringstream msg;
+            msg << "coupling: the solids-fraction limiter cannot place " << excess << " m^3 of solids of cell " << c
+                << ": the cells connected to it are full (a mesh in disconnected parts?). Remedy: fewer particles "
+                << "in that part of the mesh, or a lower minVoidFraction in constant/couplingProperties";
+            throw CouplingError(msg.str());
+        }
+        solid[c] += excess;  // the round-off left
+    }
     return report;
 }
 
