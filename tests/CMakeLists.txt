@@ -35,3 +35,9 @@ add_subdirectory(badInput)
 
 # Tutorial smoke runs.
 add_subdirectory(tutorials)
+
+# np = 1 against np = 2 (issue "Reliability").
+add_subdirectory(mpi)
+
+# Numerical-stability stress runs (issue "Fast and accurate" §3), label stress.
+add_subdirectory(stress)

@@ -300,6 +300,14 @@ forAll(alphas, i)
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+// v1912's setRefCell reads pRefCell as a cell of the master's subdomain, so a
+// decomposed closed box would fix p in another cell than the serial run.
+if (Pstream::parRun() && p.needReference() && pimple.dict().found("pRefCell"))
+{
+    WarningInFunction
+        << "pRefCell " << pimple.dict().get<label>("pRefCell") << " is a cell of the master's"
+        << " subdomain in a parallel run; use pRefPoint (docs/parallel.md)" << endl;
+}
 
 // Mass-averaged solids velocity u_s and its face flux (the KTGF mixture
 // velocity: the species stresses and theta are built from it); for one

@@ -199,6 +199,14 @@
                 }
                 phiG.boundaryFieldRef()[patchi] = Ug.boundaryField()[patchi] & Sfp;
             }
+            // One value per processor face for the fluxes carried to the next
+            // step (src/densePhaseSystem/processorInterfaces.H).
+            densePhase::syncProcessorFlux(phi);
+            for (label i = 0; i < nSpecies; ++i)
+            {
+                densePhase::syncProcessorFlux(phis[i]);
+            }
+            densePhase::syncProcessorFlux(phiG);
         }
     }
 

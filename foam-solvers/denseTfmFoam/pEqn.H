@@ -128,6 +128,10 @@
                 phi1.boundaryFieldRef()[patchi] = U1.boundaryField()[patchi] & Sfp;
                 phi2.boundaryFieldRef()[patchi] = U2.boundaryField()[patchi] & Sfp;
             }
+            // One value per processor face for the fluxes carried to the next step.
+            densePhase::syncProcessorFlux(phi);
+            densePhase::syncProcessorFlux(phi1);
+            densePhase::syncProcessorFlux(phi2);
         }
     }
 

@@ -34,6 +34,7 @@ Description
 #define densePhase_facePartialElimination_H
 
 #include "fvCFD.H"
+#include "processorInterfaces.H"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -226,7 +227,8 @@ inline void facePartialElimination
 //- Face weights of the phase body forces (gravity, -alpha grad p): the
 //  phase fraction of the cell ABOVE the face (upwind with respect to -g),
 //  so that each cell's weight rests on its lower face; faces parallel to g
-//  and boundary faces keep the linear weights alphaf.  With linear weights
+//  and boundary faces keep the linear weights alphaf (processor faces are
+//  internal faces: upwind too).  With linear weights
 //  a partly filled surface cell next to an empty one has no discrete
 //  equilibrium and the bed never comes to rest (docs/tfm.md).
 inline tmp<surfaceScalarField> gravityForceWeights
@@ -257,7 +259,24 @@ inline tmp<surfaceScalarField> gravityForceWeights
     }
     forAll(wf.boundaryField(), patchi)
     {
-        wf.boundaryFieldRef()[patchi] = alphaf.boundaryField()[patchi];
+        fvsPatchScalarField& wp = wf.boundaryFieldRef()[patchi];
+        const fvsPatchScalarField& ap = alphaf.boundaryField()[patchi];
+        if (!isProcessorInterface(mesh.boundary()[patchi]))
+        {
+            wp = ap;
+            continue;
+        }
+        // As the internal faces: the upwind (cell above) value, linear
+        // where the face is parallel to g.
+        const scalarField& ghp = ghf.boundaryField()[patchi];
+        const scalarField& magSfp = mesh.magSf().boundaryField()[patchi];
+        forAll(wp, facei)
+        {
+            if (mag(ghp[facei]) < 1e-8*gMag*magSfp[facei])
+            {
+                wp[facei] = ap[facei];
+            }
+        }
     }
     return tw;
 }

@@ -27,6 +27,8 @@ Description
 
 #include "fvCFD.H"
 #include "MULES.H"
+#include "syncTools.H"
+#include "processorInterfaces.H"
 
 namespace Foam
 {
@@ -86,10 +88,14 @@ inline label implicitSolidsPressureCorrection
         const volScalarField alpha0(alpha.oldTime());
         surfaceScalarField& Gamma = Gammas[i];
         // No solids-pressure flux through any patch (cyclics included, so
-        // the matrix and the limited fluxes stay one discretisation).
+        // the matrix and the limited fluxes stay one discretisation); a
+        // processor patch is internal faces of the serial mesh and keeps it.
         forAll(Gamma.boundaryField(), patchi)
         {
-            Gamma.boundaryFieldRef()[patchi] = 0;
+            if (!isProcessorInterface(mesh.boundary()[patchi]))
+            {
+                Gamma.boundaryFieldRef()[patchi] = 0;
+            }
         }
         const word lapName("laplacian(Gamma," + alpha.name() + ')');
         const scalarField alphaStar(alpha.primitiveField());
@@ -123,6 +129,19 @@ inline label implicitSolidsPressureCorrection
             qOut[from] += mag(F[facei]);
             qInTotal[to] += mag(F[facei]);
         }
+        // Processor faces: the local cell is the owner (F > 0 leaves it).
+        forAll(mesh.boundary(), patchi)
+        {
+            if (isProcessorInterface(mesh.boundary()[patchi]))
+            {
+                const scalarField& Fp = corr[i].boundaryField()[patchi];
+                const labelUList& cells = mesh.boundary()[patchi].faceCells();
+                forAll(Fp, facei)
+                {
+                    (Fp[facei] > 0 ? qOut : qInTotal)[cells[facei]] += mag(Fp[facei]);
+                }
+            }
+        }
         lOut.set(i, new scalarField(mesh.nCells(), 1.0));
         // Divide only where the limit bites: a tiny q would overflow the ratio.
         forAll(qOut, celli)
@@ -149,6 +168,11 @@ inline label implicitSolidsPressureCorrection
         }
     }
 
+    // Limiters of the cells across the processor faces (indexed by boundary
+    // face), so that both ranks scale a processor face by the same factor.
+    scalarField lInNbr;
+    syncTools::swapBoundaryCellList(mesh, lIn, lInNbr);
+
     label nLimited = 0;
     for (label i = 0; i < N; ++i)
     {
@@ -162,6 +186,38 @@ inline label implicitSolidsPressureCorrection
             {
                 ++nLimited;
                 F[facei] *= lambda;
+            }
+        }
+        scalarField lOutNbr;
+        syncTools::swapBoundaryCellList(mesh, lOut[i], lOutNbr);
+        forAll(mesh.boundary(), patchi)
+        {
+            const fvPatch& pp = mesh.boundary()[patchi];
+            if (!isProcessorInterface(pp))
+            {
+                continue;
+            }
+            // Each processor face is counted once, on its owner rank.
+            const processorFvPatch& procp = refCast<const processorFvPatch>(pp);
+            const bool counts = procp.myProcNo() < procp.neighbProcNo();
+            scalarField& Fp = corr[i].boundaryFieldRef()[patchi];
+            const labelUList& cells = pp.faceCells();
+            const label offset = pp.start() - mesh.nInternalFaces();
+            forAll(Fp, facei)
+            {
+                const label c = cells[facei];
+                const scalar lambda =
+                    Fp[facei] > 0
+                  ? min(lOut[i][c], lInNbr[offset + facei])
+                  : min(lOutNbr[offset + facei], lIn[c]);
+                if (lambda < 1)
+                {
+                    if (counts)
+                    {
+                        ++nLimited;
+                    }
+                    Fp[facei] *= lambda;
+                }
             }
         }
         alphaPhis[i] += corr[i];
