@@ -115,7 +115,7 @@ forAll(speciesNames, i)
         }
         epsMax[c] = models.cellMaxPacking(eps);
     }
-    densePhase::checkSolidsFractions(a, epsMax, "constant/mfmProperties");
+    densePhase::checkSolidsFractions(a, epsMax, "constant/mfmProperties", !resumedState);
 }
 
 // Total solids fraction (written) and gas fraction.

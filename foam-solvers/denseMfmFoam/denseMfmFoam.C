@@ -28,6 +28,7 @@ Description
 #include "facePartialElimination.H"
 #include "solidsContinuity.H"
 #include "checkSolidsFractions.H"
+#include "velocityLimit.H"
 
 #include "denseBed/closures/segregation/SegregationIndex.h"
 

@@ -234,15 +234,10 @@
     Ug = fvc::reconstruct(phiG);
     Ug.correctBoundaryConditions();
     const scalar maxUg = gMax(mag(Ug)().primitiveField());
-    if (!(maxUs < models.velocityLimit() && maxUg < models.velocityLimit()))
-    {
-        FatalErrorInFunction
-            << "at t = " << runTime.timeName() << " the largest species speed is " << maxUs
-            << " m/s and the largest gas speed " << maxUg << " m/s, above velocityLimit = "
-            << models.velocityLimit() << " m/s of constant/mfmProperties (or not a number):"
-            << " the run is unstable. Remedy: a smaller maxCo or maxDeltaT in system/controlDict,"
-            << " or a lower thetaMax; the last time directory written is intact" << exit(FatalError);
-    }
+    densePhase::checkVelocityLimit
+    (
+        runTime, maxUs, maxUg, models.velocityLimit(), "constant/mfmProperties"
+    );
 
     alphaPhiG = phi;
     for (label i = 0; i < nSpecies; ++i)

@@ -4,7 +4,8 @@
 // Eq. 2.39 with cell volumes), the overall average, the species volumes
 // (conservation) and, for two species, the segregation index s (Eq. 2.40,
 // x_small by volume).  The formulas are the closures library's segregation
-// algebra.
+// algebra.  A quantity that is undefined (the mean height of an absent
+// species, s while a species is absent) is written as nan, never as 0.
 if (seriesDue())
 {
     namespace seg = ::denseBed::closures::segregation;
@@ -17,7 +18,7 @@ if (seriesDue())
         vol[i] = gSum(alphas[i].primitiveField()*V);
         // Serial: the closures' weighted mean; parallel: the same sums reduced.
         const scalar sw = gSum(w);
-        hAvg[i] = sw > 0 ? gSum(w*cellHeight)/sw : 0;
+        hAvg[i] = sw > 0 ? gSum(w*cellHeight)/sw : std::nan("");
         if (!Pstream::parRun() && sw > 0)
         {
             hAvg[i] = seg::weightedAverageHeight(cellHeight.cdata(), w.cdata(), w.size());
@@ -25,14 +26,18 @@ if (seriesDue())
     }
     w = max(alphaS.primitiveField(), 0.0)*V;
     const scalar swAll = gSum(w);
-    const scalar hAll = swAll > 0 ? gSum(w*cellHeight)/swAll : 0;
-    scalar s = 0;
+    const scalar hAll = swAll > 0 ? gSum(w*cellHeight)/swAll : std::nan("");
+    scalar s = std::nan("");
     if (nSpecies == 2)
     {
         const label S = models.diameter(0) <= models.diameter(1) ? 0 : 1;
         const label L = 1 - S;
-        const scalar xSmall = vol[S]/(vol[S] + vol[L]);
-        s = seg::binarySegregationIndex(hAvg[S], hAvg[L], xSmall);
+        // Defined only while both species are present (an empty bed would give 0/0).
+        if (vol[S] > 0 && vol[L] > 0 && std::isfinite(hAvg[S]) && std::isfinite(hAvg[L]) && hAvg[L] > 0)
+        {
+            const scalar xSmall = vol[S]/(vol[S] + vol[L]);
+            s = seg::binarySegregationIndex(hAvg[S], hAvg[L], xSmall);
+        }
     }
     if (Pstream::master())
     {

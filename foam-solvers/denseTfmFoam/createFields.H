@@ -19,7 +19,13 @@ alpha1.oldTime();
 {
     UPtrList<const volScalarField> a(1);
     a.set(0, &alpha1);
-    densePhase::checkSolidsFractions(a, scalarField(mesh.nCells(), alphaMax), "constant/tfmProperties");
+    // A fresh start: no correction state (pPrime.solids) in the time directory.
+    const bool freshStart =
+        !IOobject("pPrime.solids", runTime.timeName(), mesh).typeHeaderOk<volScalarField>(true);
+    densePhase::checkSolidsFractions
+    (
+        a, scalarField(mesh.nCells(), alphaMax), "constant/tfmProperties", freshStart
+    );
 }
 
 volScalarField alpha2

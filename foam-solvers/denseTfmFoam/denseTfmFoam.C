@@ -25,6 +25,7 @@ Description
 #include "facePartialElimination.H"
 #include "solidsContinuity.H"
 #include "checkSolidsFractions.H"
+#include "velocityLimit.H"
 
 int main(int argc, char *argv[])
 {

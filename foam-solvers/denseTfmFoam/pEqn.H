@@ -139,6 +139,11 @@
     U1.correctBoundaryConditions();
     U2 = fvc::reconstruct(phi2);
     U2.correctBoundaryConditions();
+    densePhase::checkVelocityLimit
+    (
+        runTime, gMax(mag(U1)().primitiveField()), gMax(mag(U2)().primitiveField()),
+        models.velocityLimit(), "constant/tfmProperties"
+    );
 
     alphaPhi2 = phi - alphaPhi1;
 

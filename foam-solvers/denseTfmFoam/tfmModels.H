@@ -119,6 +119,7 @@ private:
     scalar residualAlpha_;
     scalar residualAlphaKtgf_;
     scalar thetaMax_;
+    scalar velocityLimit_;        // a solids or gas speed above this stops the run [m/s]
 
     autoPtr<densePhase::frictionalPressure> friction_;
 
@@ -236,6 +237,7 @@ public:
         // velocity there, makes the explicit stress terms unstable.
         residualAlphaKtgf_ = dict_.getOrDefault<scalar>("residualAlphaKtgf", 1e-3);
         thetaMax_ = dict_.getOrDefault<scalar>("thetaMax", 100.0);
+        velocityLimit_ = dict_.found("velocityLimit") ? readPositive<scalar>(dict_, "velocityLimit") : 100.0;
 
         friction_.reset(new densePhase::frictionalPressure(dict_, "tfmProperties", maxPacking_));
 
@@ -260,6 +262,7 @@ public:
         scalar rhoG() const { return rhoG_; }
         scalar muG() const { return muG_; }
         scalar maxPacking() const { return maxPacking_; }
+        scalar velocityLimit() const { return velocityLimit_; }
         scalar residualAlpha() const { return residualAlpha_; }
         bool transportTheta() const { return thetaModel_ == thetaModel::transport; }
 

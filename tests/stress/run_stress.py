@@ -282,6 +282,8 @@ class Case:
 
 # Accepted stop messages: (label, regex naming the cause, regex naming the remedy).
 MFM_VELOCITY = ("velocityLimit", r"above velocityLimit = .* the run is unstable", r"Remedy: a smaller maxCo or maxDeltaT")
+PACKING_START = ("fresh start near packing", r"within [0-9.]+% of maxPacking = .* At a fresh start the solids pressure",
+                 r"Remedy: start the bed at or below")
 DEM_STEP = ("DEM step", r"DEM time step .* (above|exceeds|larger than)", r"(reduce|choose|set) the LIGGGHTS timestep")
 DEM_OVERLAP = ("created overlapping", r"are created overlapping by .* would blow the bed apart",
                r"Remedy: create the particles without overlap")
@@ -340,9 +342,9 @@ def continuum_rows(solver):
         Case(p + "_packing", solver, "solids at the packing limit",
              "closed column, bed at alpha_s = maxPacking = 0.60 to 10 cm, no gas flow, 0.1 s",
              lambda c, b: continuum_case(c, solver, COL, bed(solver, 0.60), inlet=0.0, closed=True, end_time=0.1),
-             # The MFM's velocityLimit stop is not accepted here: its remedy (a smaller time step) does not
-             # help (the first step blows up at any deltaT; the cause is the initial field, docs/stability.md).
-             stops=[], closed=True),
+             # Refused at start-up (checkSolidsFractions.H): the first step would blow up at any deltaT,
+             # so the velocityLimit stop (remedy: a smaller step) is not accepted here.
+             stops=[PACKING_START], closed=True),
     ]
     if solver == MFM:
         rows.append(Case("mfm_species_zero", solver, "a species fraction of zero",
@@ -424,11 +426,9 @@ def dem_rows():
 # Defects of solvers this runner may not change (denseTfmFoam, denseMfmFoam: owned elsewhere); described in
 # docs/stability.md "Stress tests". Such a row is "known defect" while it fails, XPASS once it passes.
 KNOWN = {
-    "tfm_packing": "known defect: frictional pressure 5e11 Pa at maxPacking, explicit first step; no speed check",
-    "tfm_cells_small": "known defect: algebraic Theta at thetaMax, alpha past maxPacking, P_f blow-up; no speed check",
-    "mfm_packing": "known defect: as tfm_packing; the velocityLimit remedy (smaller deltaT) does not help",
-    "mfm_empty": "known defect: bedSeries x_small = 0/0 (writeSeries.H), SIGFPE",
-    "mfm_species_zero": "known defect: binarySegregationIndex(<h>_small = 0) throws, uncaught (writeSeries.H)",
+    # Fixed in session 3 (tfm_packing, mfm_packing: refused at a fresh start near maxPacking;
+    # tfm_cells_small: velocityLimit stop; mfm_empty, mfm_species_zero: s and <h> of an absent
+    # species written as nan instead of 0/0 or a throw).
 }
 CASES = dem_rows() + continuum_rows(TFM) + continuum_rows(MFM)
 for _r in CASES:

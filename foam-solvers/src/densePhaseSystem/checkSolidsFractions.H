@@ -4,8 +4,14 @@
 Description
     Start-up check of the solids fractions read from the time directory:
     every alpha_i in [0, 1] and their sum in [0, maxPacking] (the closures
-    diverge at the packing limit).  A FatalError names the file, the cell,
-    the value and the allowed range; nothing has been written yet.
+    diverge at the packing limit).  A fresh start (no correction state in the
+    time directory) must also keep the sum at or below freshStartMargin x
+    maxPacking: there the frictional pressure, which diverges at maxPacking,
+    acts as an explicit force on the bed surface in the first step, before
+    any implicit correction exists (a bed at 0.59 of 0.60 starts at 65 m/s,
+    at 0.60 at 8e6 m/s; tests/stress *_packing).  A restart of a running bed
+    is not limited.  A FatalError names the file, the cell, the value and the
+    allowed range; nothing has been written yet.
 
 \*---------------------------------------------------------------------------*/
 
@@ -19,11 +25,15 @@ namespace Foam
 namespace densePhase
 {
 
+//- Largest share of maxPacking a fresh start may begin at
+constexpr scalar freshStartMargin = 0.97;
+
 inline void checkSolidsFractions
 (
     const UPtrList<const volScalarField>& alphas,
     const scalarField& maxPacking,
-    const word& propertiesFile
+    const word& propertiesFile,
+    const bool freshStart
 )
 {
     const fvMesh& mesh = alphas[0].mesh();
@@ -52,6 +62,20 @@ inline void checkSolidsFractions
                 << total[c] << (alphas.size() > 1 ? " (sum over the species)" : "")
                 << " above maxPacking = " << maxPacking[c] << " of " << propertiesFile
                 << "; the initial bed must be at or below the packing limit" << exit(FatalError);
+        }
+        if (freshStart && total[c] > freshStartMargin*maxPacking[c] + tol)
+        {
+            FatalErrorInFunction
+                << setprecision(6)
+                << alphas[0].objectPath() << ": cell " << c << " has a total solids fraction "
+                << total[c] << (alphas.size() > 1 ? " (sum over the species)" : "")
+                << ", within " << 100*(1 - freshStartMargin) << "% of maxPacking = " << maxPacking[c]
+                << " of " << propertiesFile << ". At a fresh start the solids pressure there, which"
+                << " diverges at maxPacking, acts explicitly on the bed surface in the first step and"
+                << " throws the solids out at up to 1e6 m/s. Remedy: start the bed at or below "
+                << freshStartMargin*maxPacking[c] << " (" << freshStartMargin << " maxPacking; a"
+                << " poured bed is 0.55-0.58 for maxPacking 0.60) and let it settle. A restart from"
+                << " a time directory of a running case is not limited" << exit(FatalError);
         }
     }
 }
