@@ -29,6 +29,7 @@ Description
 #include "solidsContinuity.H"
 #include "checkSolidsFractions.H"
 #include "velocityLimit.H"
+#include "faceDdtCorr.H"
 
 #include "denseBed/closures/segregation/SegregationIndex.h"
 

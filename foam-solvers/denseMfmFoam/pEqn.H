@@ -5,6 +5,7 @@
 //     (A_i of the cell matrix holds beta_i, not the friction: UEqns.H)
 //     A_g phi_g - sum_i beta_i phi_i             = X_g - alphaW_g snGrad(p)|Sf|
 //     X_i = A_i flux(H_i/A_i) + alpha_i rho_i ddtCorr_i + alphaW_i rho_i g.Sf
+//     (ddtCorr: densePhase::faceDdtCorr, src/densePhaseSystem/faceDdtCorr.H)
 //           - snGrad(n_i theta)|Sf| - x_i,f snGrad(p_s + P_f - n theta)|Sf|
 //           (one species: - snGrad(p_s + P_f)|Sf|, the TFM's term)
 //     X_g = A_g flux(H_g/A_g) + alpha_g rho_g ddtCorr_g + alphaW_g rho_g g.Sf
@@ -50,7 +51,7 @@
             (
                 "X." + speciesNames[i],
                 Afs[i]*fvc::flux(HbyA)
-              + fvc::interpolate(rhos[i]*alphaEffs[i])*fvc::ddtCorr(Us[i], phis[i])
+              + fvc::interpolate(rhos[i]*alphaEffs[i])*densePhase::faceDdtCorr(Us[i], phis[i], alphafs[i], 1e-2)
               + alphaWs[i]*rhos[i]*ghf
               - (
                     nSpecies == 1
@@ -72,7 +73,7 @@
             (
                 "X.gas",
                 Afs[nSpecies]*fvc::flux(HbyA)
-              + fvc::interpolate(rhoG*alphaG)*fvc::ddtCorr(Ug, phiG)
+              + fvc::interpolate(rhoG*alphaG)*densePhase::faceDdtCorr(Ug, phiG, alphafs[nSpecies], 1e-2)
               + alphaWs[nSpecies]*rhoG*ghf
             )
         );

@@ -26,6 +26,7 @@ Description
 #include "solidsContinuity.H"
 #include "checkSolidsFractions.H"
 #include "velocityLimit.H"
+#include "faceDdtCorr.H"
 
 int main(int argc, char *argv[])
 {

@@ -7,11 +7,11 @@
 //     X1 = A1 flux(H1/A1) + alpha1 rho_s ddtCorr1 + alphaW1 rho_s g.Sf - snGrad(Ps)|Sf|
 //     X2 = A2 flux(H2/A2) + alpha2 rho_g ddtCorr2 + alphaW2 rho_g g.Sf
 // (alphaW: the force weights below; alpha_f in the continuity sum: linear).
-// ddtCorr_k is v1912's fvc::ddtCorr(U_k, phi_k) (coefficient
-// 1 - |phi - flux(U)|/|phi|).  Known defect (docs/tfm.md): near a free
-// surface it leaves rho alpha (1 - c)(flux(U) - phi)/dt as a small spurious
-// face force, so a settled bed creeps at ~1e-4 m/s; coefficient 1 (pure
-// face momentum) removed the creep but went unstable in the freeboard.
+// ddtCorr_k is densePhase::faceDdtCorr (src/densePhaseSystem/faceDdtCorr.H):
+// coefficient 1 (face momentum) where the phase is present (alpha_f >= 0.01),
+// v1912's 1 - |phi - flux(U)|/|phi| elsewhere.  With v1912's coefficient
+// everywhere a settled bed crept at 3e-3 m/s (staticBed) and the pressure
+// drop of a bubbling bed was 7% above its weight.
 // The 2x2 system is solved exactly for (phi1, phi2) (det = A1 A2 - beta^2
 // = a1 a2 + beta (a1 + a2) > 0), so the drag is fully implicit and the time
 // step is not limited by the drag relaxation time:
@@ -44,7 +44,7 @@
     (
         "X1",
         A1f*fvc::flux(HbyA1)
-      + fvc::interpolate(rhoS*alphaEff1)*fvc::ddtCorr(U1, phi1)
+      + fvc::interpolate(rhoS*alphaEff1)*densePhase::faceDdtCorr(U1, phi1, alpha1f, 1e-2)
       + alphaW1f*rhoS*ghf
       - fvc::snGrad(Ps)*mesh.magSf()
     );
@@ -52,7 +52,7 @@
     (
         "X2",
         A2f*fvc::flux(HbyA2)
-      + fvc::interpolate(rhoG*alpha2)*fvc::ddtCorr(U2, phi2)
+      + fvc::interpolate(rhoG*alpha2)*densePhase::faceDdtCorr(U2, phi2, alpha2f, 1e-2)
       + alphaW2f*rhoG*ghf
     );
 

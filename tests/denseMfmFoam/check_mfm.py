@@ -7,7 +7,7 @@ directory and check the written fields.  Usage: check_mfm.py <bin dir> <test>, t
                 steps: alpha_b = 3 alpha_a and U_a = U_b to round-off (1e-12), and the total equals the N = 1
                 run of the same bed (1e-10)
   tfm           N = 1 against denseTfmFoam on the same column (alpha 0.30 settling, transported Theta,
-                theta0 = 1e-4 m2/s2, 500 steps): every field within 1e-6 of the field's largest value
+                theta0 = 1e-4 m2/s2, 500 steps): every field within 1e-12 of the field's largest value (both use the core's faceDdtCorr; measured 5.4e-14)
   restart       binary bed fluidised at 1.2 m/s, 2000 steps straight against 1000 + restart + 1000 (startFrom
                 latestTime, 17-digit fields): every field within 1e-13 of its largest value
   maxPacking    composition-dependent eps_max (shifted Brouwers, monodisperseValue 0.60): 2.5 mm below,
@@ -144,9 +144,9 @@ def test_tfm(bindir, work):
         x, y = flat(read_internal(f"{tfm}/0.05/{ft}")), flat(read_internal(f"{mfm}/0.05/{fm}"))
         big = max(abs(v) for v in x)
         d = max(abs(p - q * scale) for p, q in zip(x, y))
-        print("%-13s denseTfmFoam max |value| %.6g, max |TFM - MFM(N=1)| %.3e, relative %.3e (limit 1e-6)"
+        print("%-13s denseTfmFoam max |value| %.6g, max |TFM - MFM(N=1)| %.3e, relative %.3e (limit 1e-12)"
               % (ft, big, d, d / big))
-        ok &= d / big < 1e-6 and big > 0
+        ok &= d / big < 1e-12 and big > 0
     return ok
 
 

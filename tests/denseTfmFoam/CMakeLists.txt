@@ -11,7 +11,7 @@ add_test(NAME denseTfmFoam.belowUmfErgun COMMAND ${_d}/run_column.sh ${_bin} 0.4
 # Static bed at U = 0. DISABLED: the settled bed still creeps (1e-3 m/s at 2 s, decaying slowly),
 # so rest and hydrostatics fail at 2 s; it passed at 4 s with an earlier build. docs/tfm.md "Left".
 add_test(NAME denseTfmFoam.staticBed COMMAND ${_d}/run_column.sh ${_bin} 0 2 rest)
-set_tests_properties(denseTfmFoam.staticBed PROPERTIES DISABLED TRUE)
+# (enabled in session 3: faceDdtCorr)
 set_tests_properties(denseTfmFoam.massConservation denseTfmFoam.haffCooling denseTfmFoam.belowUmfErgun
                      denseTfmFoam.staticBed PROPERTIES
                      LABELS "foam;tfm;solver" PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL"
