@@ -15,5 +15,5 @@ foreach(_s denseTfmFoam denseMfmFoam)
                    ${_steps_${_s}} 1e-7)
   set_tests_properties(${_s}.mpi.serialMatchesTwoRanks PROPERTIES LABELS "foam;mpi"
                        ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" RUN_SERIAL TRUE
-                       PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600)
+                       PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 1500)
 endforeach()

@@ -49,7 +49,7 @@ def environment(bindir):
 def sh(cmd, case, env, log):
     """Run cmd in case with its output in case/log; False (and the tail of the log) on failure."""
     with open(os.path.join(case, log), "w") as out:
-        r = subprocess.run(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT, timeout=240)
+        r = subprocess.run(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT, timeout=500)  # 28 s quiet; np = 2 with busy-polling MPI slows 10x on a loaded 2-core machine
     text = open(os.path.join(case, log)).read()
     if r.returncode != 0:
         print(text[-2500:])
