@@ -33,10 +33,18 @@ samples = []  # (wall s, steps done, rss kB)
 t0 = time.time()
 
 
+reader = open(log_path, "rb")
+counted, partial = 0, b""
+
+
 def steps_done():
-    # Counting "Time = " lines of the log (one per flow step) as it grows.
-    with open(log_path, "rb") as f:
-        return sum(1 for line in f if line.startswith(b"Time = "))
+    # "Time = " lines (one per flow step) added to the log since the last sample; a line still
+    # being written is kept for the next call.
+    global counted, partial
+    lines = (partial + reader.read()).split(b"\n")
+    partial = lines.pop()
+    counted += sum(1 for line in lines if line.startswith(b"Time = "))
+    return counted
 
 
 while proc.poll() is None:

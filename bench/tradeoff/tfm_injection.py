@@ -19,6 +19,7 @@ import io
 import os
 import re
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
@@ -82,10 +83,8 @@ def run(nx, ny, co):
 def bottom_row_mean(path, nx):
     data = open(path, "rb").read()
     head = data[: data.index(b"internalField")]
-    m = re.search(rb"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", data)
-    n = int(m.group(1))
+    m = re.search(rb"internalField\s+nonuniform\s+List<scalar>\s*\d+\s*\(", data)
     if b"binary" in head:
-        import struct
         vals = struct.unpack("<%dd" % nx, data[m.end(): m.end() + 8 * nx])
     else:
         vals = [float(x) for x in data[m.end():].split(b")")[0].split()[:nx]]

@@ -139,17 +139,15 @@
     U1.correctBoundaryConditions();
     U2 = fvc::reconstruct(phi2);
     U2.correctBoundaryConditions();
-    densePhase::checkVelocityLimit
-    (
-        runTime, gMax(mag(U1)().primitiveField()), gMax(mag(U2)().primitiveField()),
-        models.velocityLimit(), "constant/tfmProperties"
-    );
+    const scalar maxU1 = gMax(mag(U1)().primitiveField());
+    const scalar maxU2 = gMax(mag(U2)().primitiveField());
+    densePhase::checkVelocityLimit(runTime, maxU1, maxU2, models.velocityLimit(), "constant/tfmProperties");
 
     alphaPhi2 = phi - alphaPhi1;
 
     Info<< "mixture continuity error: "
         << runTime.deltaTValue()*gMax(mag(fvc::div(phi))().primitiveField())
-        << " max|U.solids| " << gMax(mag(U1)().primitiveField())
-        << " max|U.gas| " << gMax(mag(U2)().primitiveField())
+        << " max|U.solids| " << maxU1
+        << " max|U.gas| " << maxU2
         << endl;
 }

@@ -9,7 +9,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 COLUMN = os.path.join(HERE, "..", "denseTfmFoam", "column")
 
 
-def _field(path, cls, obj, dims, internal, patches):
+def write_field(path, cls, obj, dims, internal, patches):
+    """An OpenFOAM field file: header, dimensions, internalField, one line per patch (name, entries)."""
     with open(path, "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class %s; object %s; }\n" % (cls, obj))
         f.write("dimensions %s;\ninternalField %s;\nboundaryField\n{\n" % (dims, internal))
@@ -31,28 +32,28 @@ def make_case(case, species, bed=(0.0, 0.10), inlet=0.0, closed=False, restituti
     vz = "uniform (0 0 0)"
     fb = ("frontBack", "type empty;")
     for name, d, rho, a in species:
-        _field(os.path.join(case, "0", "alpha." + name), "volScalarField", "alpha." + name,
+        write_field(os.path.join(case, "0", "alpha." + name), "volScalarField", "alpha." + name,
                "[0 0 0 0 0 0 0]", z,
                [("inlet", "type fixedValue; value uniform 0;"),
                 ("outlet", "type zeroGradient;" if outlet_wall else
                  "type inletOutlet; phi phi.%s; inletValue uniform 0; value uniform 0;" % name),
                 ("walls", "type zeroGradient;"), fb])
-        _field(os.path.join(case, "0", "U." + name), "volVectorField", "U." + name, "[0 1 -1 0 0 0 0]", vz,
+        write_field(os.path.join(case, "0", "U." + name), "volVectorField", "U." + name, "[0 1 -1 0 0 0 0]", vz,
                [("inlet", "type slip;"),
                 ("outlet", "type slip;" if outlet_wall else
                  "type inletOutlet; phi phi.%s; inletValue uniform (0 0 0); value uniform (0 0 0);" % name),
                 ("walls", "type slip;"), fb])
-    _field(os.path.join(case, "0", "U.gas"), "volVectorField", "U.gas", "[0 1 -1 0 0 0 0]", vz,
+    write_field(os.path.join(case, "0", "U.gas"), "volVectorField", "U.gas", "[0 1 -1 0 0 0 0]", vz,
            [("inlet", "type fixedValue; value uniform (0 %.12g 0);" % inlet),
             ("outlet", "type slip;" if outlet_wall else
              "type pressureInletOutletVelocity; phi phi.gas; value uniform (0 0 0);"),
             ("walls", "type slip;"), fb])
-    _field(os.path.join(case, "0", "p"), "volScalarField", "p", "[1 -1 -2 0 0 0 0]", z,
+    write_field(os.path.join(case, "0", "p"), "volScalarField", "p", "[1 -1 -2 0 0 0 0]", z,
            [("inlet", "type fixedFluxPressure; value uniform 0;"),
             ("outlet", "type fixedFluxPressure; value uniform 0;" if outlet_wall else
              "type fixedValue; value uniform 0;"),
             ("walls", "type fixedFluxPressure; value uniform 0;"), fb])
-    _field(os.path.join(case, "0", "Theta"), "volScalarField", "Theta", "[1 2 -2 0 0 0 0]",
+    write_field(os.path.join(case, "0", "Theta"), "volScalarField", "Theta", "[1 2 -2 0 0 0 0]",
            "uniform %.12g" % theta0,
            [("inlet", "type zeroGradient;"), ("outlet", "type zeroGradient;"),
             ("walls", "type zeroGradient;"), fb])

@@ -38,6 +38,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "denseMfmFoam"))
+from mfmcase import write_field  # noqa: E402  (one writer of OpenFOAM field files for the test cases)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 TESTS = os.path.dirname(HERE)
 sys.dont_write_bytecode = True   # no __pycache__ in tests/denseMfmFoam
@@ -107,13 +110,6 @@ def block_mesh(case, W, H, D, nx, ny, nz=1, orifice=None, closed=False, empty=Tr
         f.write("blocks\n(\n%s\n);\nboundary\n(\n%s\n);\n" % ("\n".join(blocks), "\n".join(pat)))
 
 
-def field(path, cls, obj, dims, internal, patches):
-    with open(path, "w") as f:
-        f.write("FoamFile { version 2.0; format ascii; class %s; object %s; }\n" % (cls, obj))
-        f.write("dimensions %s;\ninternalField %s;\nboundaryField\n{\n" % (dims, internal))
-        for name, bc in patches:
-            f.write("    %-9s { %s }\n" % (name, bc))
-        f.write("}\n")
 
 
 def set_keys(path, **keys):
@@ -166,24 +162,24 @@ def continuum_case(case, solver, geom, bed, inlet=1.2, jet=None, closed=False, e
         return [(p, table.get(p, table.get("default"))) for p in pats]
 
     for n in names:
-        field(os.path.join(case, "0", "alpha." + n), "volScalarField", "alpha." + n, "[0 0 0 0 0 0 0]", "uniform 0",
+        write_field(os.path.join(case, "0", "alpha." + n), "volScalarField", "alpha." + n, "[0 0 0 0 0 0 0]", "uniform 0",
               bcs({"inlet": "type fixedValue; value uniform 0;", "orifice": "type fixedValue; value uniform 0;",
                    "outlet": "type zeroGradient;" if closed else
                    "type inletOutlet; phi phi.%s; inletValue uniform 0; value uniform 0;" % n,
                    "walls": "type zeroGradient;", "frontBack": fb}))
-        field(os.path.join(case, "0", "U." + n), "volVectorField", "U." + n, "[0 1 -1 0 0 0 0]", "uniform (0 0 0)",
+        write_field(os.path.join(case, "0", "U." + n), "volVectorField", "U." + n, "[0 1 -1 0 0 0 0]", "uniform (0 0 0)",
               bcs({"default": "type slip;", "frontBack": fb, "outlet": "type slip;" if closed else
                    "type inletOutlet; phi phi.%s; inletValue uniform (0 0 0); value uniform (0 0 0);" % n}))
-    field(os.path.join(case, "0", "U.gas"), "volVectorField", "U.gas", "[0 1 -1 0 0 0 0]", "uniform (0 0 0)",
+    write_field(os.path.join(case, "0", "U.gas"), "volVectorField", "U.gas", "[0 1 -1 0 0 0 0]", "uniform (0 0 0)",
           bcs({"inlet": "type fixedValue; value uniform (0 %.12g 0);" % inlet,
                "orifice": "type fixedValue; value uniform (0 %.12g 0);" % (jet or inlet),
                "outlet": "type slip;" if closed else
                "type pressureInletOutletVelocity; phi phi.gas; value uniform (0 0 0);",
                "walls": "type slip;", "frontBack": fb}))
-    field(os.path.join(case, "0", "p"), "volScalarField", "p", "[1 -1 -2 0 0 0 0]", "uniform 0",
+    write_field(os.path.join(case, "0", "p"), "volScalarField", "p", "[1 -1 -2 0 0 0 0]", "uniform 0",
           bcs({"default": "type fixedFluxPressure; value uniform 0;", "frontBack": fb,
                "outlet": "type fixedFluxPressure; value uniform 0;" if closed else "type fixedValue; value uniform 0;"}))
-    field(os.path.join(case, "0", "Theta"), "volScalarField", "Theta",
+    write_field(os.path.join(case, "0", "Theta"), "volScalarField", "Theta",
           "[0 2 -2 0 0 0 0]" if solver == "denseTfmFoam" else "[1 2 -2 0 0 0 0]", "uniform 0",
           bcs({"default": "type zeroGradient;", "frontBack": fb}))
     set_fields_dict(case, names, [(a, b, {(n if p == "*" else p): v for p, v in vals.items()
@@ -223,15 +219,15 @@ def dem_case(case, box=(0.05, 0.15, 0.015), cells=(10, 30, 1), atoms="lattice", 
     shutil.copy(os.path.join(BUBBLING, "constant", "g"), os.path.join(case, "constant", "g"))
     block_mesh(case, W, H, D, *cells, orifice=orifice, empty=False)
     pats = ["inlet"] + (["orifice"] if orifice else []) + ["outlet", "walls"]
-    field(os.path.join(case, "0", "alpha"), "volScalarField", "alpha", "[0 0 0 0 0 0 0]", "uniform 1",
+    write_field(os.path.join(case, "0", "alpha"), "volScalarField", "alpha", "[0 0 0 0 0 0 0]", "uniform 1",
           [(p, {"inlet": "type fixedValue; value uniform 1;", "orifice": "type fixedValue; value uniform 1;"}
             .get(p, "type zeroGradient;")) for p in pats])
-    field(os.path.join(case, "0", "U"), "volVectorField", "U", "[0 1 -1 0 0 0 0]", "uniform (0 0 0)",
+    write_field(os.path.join(case, "0", "U"), "volVectorField", "U", "[0 1 -1 0 0 0 0]", "uniform (0 0 0)",
           [(p, {"inlet": "type fixedValue; value uniform (0 %.12g 0);" % inlet,
                 "orifice": "type fixedValue; value uniform (0 %.12g 0);" % (jet or inlet),
                 "outlet": "type pressureInletOutletVelocity; value uniform (0 0 0);"}.get(p, "type slip;"))
            for p in pats])
-    field(os.path.join(case, "0", "p"), "volScalarField", "p", "[1 -1 -2 0 0 0 0]", "uniform 0",
+    write_field(os.path.join(case, "0", "p"), "volScalarField", "p", "[1 -1 -2 0 0 0 0]", "uniform 0",
           [(p, "type fixedValue; value uniform 0;" if p == "outlet" else "type fixedFluxPressure; value uniform 0;")
            for p in pats])
     with open(os.path.join(case, "constant", "couplingProperties"), "w") as f:
@@ -626,7 +622,7 @@ def self_test():
     try:
         def write(t, name, values):
             os.makedirs(os.path.join(d, t), exist_ok=True)
-            field(os.path.join(d, t, name), "volScalarField", name, "[0 0 0 0 0 0 0]",
+            write_field(os.path.join(d, t, name), "volScalarField", name, "[0 0 0 0 0 0 0]",
                   "nonuniform List<scalar> %d(%s)" % (len(values), " ".join(values)), [])
         write("0.1", "alpha.solids", ["0.2", "0.4"])
         ok = check_fields(d, TFM, ["solids"])[0] == []

@@ -53,15 +53,17 @@ inline tmp<surfaceScalarField> faceDdtCorr
             scalar(1)
         )
     );
-    // Face-momentum form at and above alphaFace.  (A linear ramp from alphaFace/2 to 2 alphaFace
-    // was tried: the jet case of tests/mpi then grew perturbations of the solver tolerance to 1e-5
-    // in 500 steps, against 1e-12 with the switch.)
-    const auto blend = [alphaFace](const scalarField& a, scalarField& c)
+    // Face-momentum form (c = 1) at and above alphaFace.  (A linear ramp from alphaFace/2 to
+    // 2 alphaFace was tried: the jet case of tests/mpi then grew perturbations of the solver tolerance
+    // to 1e-5 in 500 steps, against 1e-12 with the switch.)
+    const auto faceMomentumWherePresent = [alphaFace](const scalarField& a, scalarField& c)
     {
-        const scalarField w(pos0(a - alphaFace));
-        c = w + (1.0 - w)*c;
+        forAll(c, facei)
+        {
+            if (a[facei] >= alphaFace) c[facei] = 1;
+        }
     };
-    blend(alphaf.primitiveField(), coeff.primitiveFieldRef());
+    faceMomentumWherePresent(alphaf.primitiveField(), coeff.primitiveFieldRef());
     surfaceScalarField::Boundary& cb = coeff.boundaryFieldRef();
     forAll(cb, patchi)
     {
@@ -71,7 +73,7 @@ inline tmp<surfaceScalarField> faceDdtCorr
         }
         else if (U.boundaryField()[patchi].coupled())
         {
-            blend(alphaf.boundaryField()[patchi], cb[patchi]);
+            faceMomentumWherePresent(alphaf.boundaryField()[patchi], cb[patchi]);
         }
     }
     return coeff*phiCorr/mesh.time().deltaT();
