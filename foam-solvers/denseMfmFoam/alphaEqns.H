@@ -16,7 +16,7 @@
     const scalarField alphaMaxCells(maxPackingField.primitiveField());
     for (label i = 0; i < nSpecies; ++i)
     {
-        densePhase::explicitSolidsStep(alphas[i], phis[i], alphaPhis[i], alphaMaxCells);
+        densePhase::explicitSolidsStep(alphas[i], phis[i], phi, alphaPhis[i], alphaMaxCells);
     }
 
     // Total after the MULES step (alpha*), as the TFM's Gamma uses alpha*.

@@ -174,15 +174,21 @@ if (Theta.dimensions() != dimEnergy)
 
 // Mixture volume flux (divergence free after the pressure equation), built as
 // pEqn.H builds it: sum_i alpha_i,f phi_i + (1 - sum_i alpha_i,f) phi_gas.
-surfaceScalarField phi
+surfaceScalarField phiMixture
 (
-    IOobject("phi", runTime.timeName(), mesh),
-    alphaPhis[0] + (1.0 - fvc::interpolate(alphas[0]))*phiG
+    "phiMixture", alphaPhis[0] + (1.0 - fvc::interpolate(alphas[0]))*phiG
 );
 for (label i = 1; i < nSpecies; ++i)
 {
-    phi += alphaPhis[i] - fvc::interpolate(alphas[i])*phiG;
+    phiMixture += alphaPhis[i] - fvc::interpolate(alphas[i])*phiG;
 }
+surfaceScalarField phi
+(
+    // Written and read back: the MULES step bounds alpha about this flux, so a restart must see the
+    // same one (recomputed from the phase fluxes it differs by the pressure solver's tolerance).
+    IOobject("phi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    phiMixture
+);
 surfaceScalarField alphaPhiG("alphaPhi.gas", phi);
 forAll(alphaPhis, i)
 {

@@ -275,6 +275,13 @@ public:
         traceAlpha_ = dict_.getOrDefault<scalar>("traceAlpha", 1e-5);
 
         friction_.reset(new densePhase::frictionalPressure(dict_, "mfmProperties", maxPacking_));
+        if (friction_->viscous())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "mfmProperties: frictionalViscosity " << friction_->viscosityName()
+                << " is a denseTfmFoam model; denseMfmFoam has the frictional normal stress "
+                << "only: set frictionalViscosity none" << exit(FatalIOError);
+        }
 
         Info<< "denseMfmFoam models:" << nl << "    " << N << " species:";
         forAll(names_, i)

@@ -4,11 +4,13 @@
 // with the inertia of the solids floored at residualAlpha.  The own-phase
 // drag beta U_k is implicit (fvm::Sp).
 //   solids: -div(eps_s tau_s) = div(mu_s (grad U + grad U^T - 2/3 div U I))
-//           + grad(lambda_s div U), mu_s, lambda_s mixture volume (= eps_s x
+//           + grad(lambda_s div U), mu_s (+ mu_f), lambda_s mixture volume (= eps_s x
 //           the Kuipers per-solids-fraction coefficients, models.md §0.2)
 //   gas:    -div(eps_g tau_g), mu = eps_g mu_g
 const volScalarField sqrtTheta(sqrt(max(Theta, dimensionedScalar(Theta.dimensions(), Zero))));
-const volScalarField muS("muS", ktgf.mu1*sqrtTheta);
+// The frictional viscosity (frictionalViscosity, updateClosures.H) adds to the shear stress only: its
+// work is dissipated as heat, not produced as granular temperature (ThetaEqn.H uses mu1 alone).
+const volScalarField muS("muS", ktgf.mu1*sqrtTheta + muF);
 const volScalarField lambdaS("lambdaS", ktgf.lambda1*sqrtTheta);
 const volScalarField alphaEff1("alphaEff1", max(alpha1, dimensionedScalar("residualAlpha", dimless, residualAlpha)));
 

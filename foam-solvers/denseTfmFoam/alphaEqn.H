@@ -17,7 +17,7 @@
 //    tolerance.
 {
     const scalarField alphaMaxCells(mesh.nCells(), alphaMax);
-    densePhase::explicitSolidsStep(alpha1, phi1, alphaPhi1, alphaMaxCells);
+    densePhase::explicitSolidsStep(alpha1, phi1, phi, alphaPhi1, alphaMaxCells);
 
     surfaceScalarField Gamma
     (

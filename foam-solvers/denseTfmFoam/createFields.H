@@ -61,6 +61,16 @@ volScalarField Theta
     IOobject("Theta", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
     mesh
 );
+// The transported theta's production (viscous heating, ~ mu_s ~ sqrt(theta)) vanishes at theta = 0: a
+// start from Theta = 0 everywhere would stay there, a bed without granular stresses.
+if (models.transportTheta() && gMax(Theta.primitiveField()) <= 0)
+{
+    FatalErrorInFunction
+        << "granularTemperature transport (constant/tfmProperties) with Theta = 0 in every cell of "
+        << runTime.timeName() << "/Theta: the production of theta is proportional to sqrt(theta), so "
+        << "it would stay 0; start from a small positive value (e.g. internalField uniform 1e-4; "
+        << "[m2/s2]) or use granularTemperature algebraic" << exit(FatalError);
+}
 
 // Phase volumetric fluxes (of the phase velocity) and phase-volume fluxes.
 surfaceScalarField phi1
@@ -84,7 +94,9 @@ surfaceScalarField alphaPhi1
 // Mixture volume flux (divergence free after the pressure equation).
 surfaceScalarField phi
 (
-    IOobject("phi", runTime.timeName(), mesh),
+    // Written and read back: the MULES step bounds alpha about this flux, so a restart must see the
+    // same one (recomputed from the phase fluxes it differs by the pressure solver's tolerance).
+    IOobject("phi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
     alphaPhi1 + fvc::interpolate(alpha2)*phi2
 );
 surfaceScalarField alphaPhi2("alphaPhi.gas", phi - alphaPhi1);
@@ -112,6 +124,14 @@ volScalarField dPf
     IOobject("dPfdAlpha.solids", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
     mesh,
     dimensionedScalar(dimPressure, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+// Frictional shear viscosity (Schaeffer; 0 unless frictionalViscosity is on) [Pa s]
+volScalarField muF
+(
+    IOobject("muFriction.solids", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedScalar(dimPressure*dimTime, Zero),
     zeroGradientFvPatchScalarField::typeName
 );
 

@@ -6,12 +6,15 @@ Class
 
 Description
     What denseTfmFoam reads from constant/tfmProperties, and every call into
-    the closures library (coupling/closures): the drag law and the radial
-    distribution by name, and the KTGF closures of models.md §3.2 in the
-    mixture-volume convention of GranularState.h.  No correlation constant
-    of the thesis is written here; the one solver-level model is the
-    optional Johnson-Jackson frictional normal stress (off by default, as in
-    the thesis; docs/tfm.md explains why the static-bed tests switch it on).
+    the closures library (coupling/closures): the drag law, the radial
+    distribution and the KTGF families (solidsPressureModel, viscosityModel,
+    conductivityModel, dissipationModel; KineticTheoryModels.h, default the
+    thesis's Nieuwland set of models.md §3.2) by name, in the mixture-volume
+    convention of GranularState.h.  No correlation constant
+    of the thesis is written here.  The optional frictional stress (normal:
+    Johnson-Jackson, shear: Schaeffer; off by default, as in the thesis;
+    docs/tfm.md explains why the static-bed tests switch the normal stress
+    on) is the phase-system core's densePhase::frictionalPressure.
 
     The KTGF coefficients are evaluated per cell at theta = 1 and scaled by
     theta^n (P_s, gamma_1 ~ theta; mu_s, lambda_s, kappa_s ~ theta^1/2;
@@ -108,6 +111,10 @@ private:
     bool noDrag_;
     ::denseBed::closures::drag::DragLawEntry drag_;
     ::denseBed::closures::kineticTheory::RadialDistributionModel rdf_;
+    ::denseBed::closures::kineticTheory::SolidsPressureModel pressure_;
+    ::denseBed::closures::kineticTheory::ShearViscosityModel viscosity_;
+    ::denseBed::closures::kineticTheory::ConductivityModel conductivity_;
+    ::denseBed::closures::kineticTheory::DissipationModel dissipation_;
 
     scalar maxPacking_;
     scalar restitution_;
@@ -152,7 +159,7 @@ private:
     {
         ::denseBed::closures::kineticTheory::GranularState s
             {alpha, dp_, rhoS_, 1.0, restitution_, g0};
-        return ::denseBed::closures::kineticTheory::solidsPressure(s);
+        return pressure_.pressure(s);
     }
 
 
@@ -174,6 +181,10 @@ public:
         noDrag_(false),
         drag_{nullptr, nullptr, nullptr},
         rdf_(::denseBed::closures::kineticTheory::defaultRadialDistributionModel()),
+        pressure_(::denseBed::closures::kineticTheory::solidsPressureTable().front()),
+        viscosity_(::denseBed::closures::kineticTheory::shearViscosityTable().front()),
+        conductivity_(::denseBed::closures::kineticTheory::conductivityTable().front()),
+        dissipation_(::denseBed::closures::kineticTheory::dissipationTable().front()),
         alphaLimiter_
         (
             "denseTfmFoam closures",
@@ -190,6 +201,30 @@ public:
         noDrag_ = !densePhase::selectDragLaw(dict_, "tfmProperties", dragName_, drag_);
 
         rdf_ = densePhase::selectRadialDistribution(dict_, "tfmProperties");
+        {
+            namespace kt = ::denseBed::closures::kineticTheory;
+            const word file("tfmProperties");
+            pressure_ = densePhase::selectKineticTheoryModel
+            (
+                dict_, file, "solidsPressureModel", kt::findSolidsPressureModel,
+                kt::solidsPressureModelNames, pressure_
+            );
+            viscosity_ = densePhase::selectKineticTheoryModel
+            (
+                dict_, file, "viscosityModel", kt::findShearViscosityModel,
+                kt::shearViscosityModelNames, viscosity_
+            );
+            conductivity_ = densePhase::selectKineticTheoryModel
+            (
+                dict_, file, "conductivityModel", kt::findConductivityModel,
+                kt::conductivityModelNames, conductivity_
+            );
+            dissipation_ = densePhase::selectKineticTheoryModel
+            (
+                dict_, file, "dissipationModel", kt::findDissipationModel,
+                kt::dissipationModelNames, dissipation_
+            );
+        }
 
         maxPacking_ = dict_.get<scalar>("maxPacking");
         if (!(maxPacking_ > 0 && maxPacking_ < 1))
@@ -247,11 +282,16 @@ public:
             << "    dragModel          " << dragName_
             << (noDrag_ ? word(" (no coupling)") : word(word(" (") + drag_.citation + ")")) << nl
             << "    radialDistribution " << rdf_.name << " (" << rdf_.citation << ")" << nl
+            << "    solidsPressureModel " << pressure_.name << " (" << pressure_.citation << ")" << nl
+            << "    viscosityModel     " << viscosity_.name << " (" << viscosity_.citation << ")" << nl
+            << "    conductivityModel  " << conductivity_.name << " (" << conductivity_.citation << ")" << nl
+            << "    dissipationModel   " << dissipation_.name << " (" << dissipation_.citation << ")" << nl
             << "    maxPacking " << maxPacking_ << ", restitution " << restitution_ << nl
             << "    granularTemperature " << thetaName << nl
             << "    particles d = " << dp_ << " m, rho = " << rhoS_ << " kg/m3" << nl
             << "    gas rho = " << rhoG_ << " kg/m3, mu = " << muG_ << " Pa s" << nl
-            << "    frictionalPressure " << friction_->name() << nl << endl;
+            << "    frictionalPressure " << friction_->name()
+            << ", frictionalViscosity " << friction_->viscosityName() << nl << endl;
     }
 
 
@@ -292,22 +332,27 @@ public:
         using namespace ::denseBed::closures::kineticTheory;
         const scalar a = 0.4*maxPacking_;
         const GranularState s1 = state(a, 1.0), s4 = state(a, 4.0);
+        const scalar g1 = dissipation_.divergenceCoefficient(s1);
         const scalar r[5] =
         {
-            solidsPressure(s4)/solidsPressure(s1),
-            solidsShearViscosity(s4)/solidsShearViscosity(s1),
-            granularConductivity(s4)/granularConductivity(s1),
-            collisionalDissipationDivergenceCoefficient(s4)
-           /max(collisionalDissipationDivergenceCoefficient(s1), VSMALL),
-            collisionalDissipationRate(s4)/max(collisionalDissipationRate(s1), VSMALL)
+            pressure_.pressure(s4)/pressure_.pressure(s1),
+            viscosity_.shearViscosity(s4)/viscosity_.shearViscosity(s1),
+            conductivity_.conductivity(s4)/conductivity_.conductivity(s1),
+            g1 > 0 ? dissipation_.divergenceCoefficient(s4)/g1 : 4.0,
+            dissipation_.rate(s4)/max(dissipation_.rate(s1), VSMALL)
         };
         const scalar expect[5] = {4, 2, 2, 4, 8};
+        const char* closure[5] =
+        {
+            "solidsPressureModel", "viscosityModel", "conductivityModel",
+            "dissipationModel (div u)", "dissipationModel"
+        };
         for (int i = 0; i < (restitution_ < 1 ? 5 : 3); ++i)
         {
             if (mag(r[i] - expect[i]) > 1e-9*expect[i])
             {
                 FatalErrorInFunction
-                    << "closure " << i << " is not homogeneous in theta (ratio "
+                    << closure[i] << " is not homogeneous in theta (ratio "
                     << r[i] << ", expected " << expect[i]
                     << "): denseTfmFoam's theta scaling needs updating"
                     << exit(FatalError);
@@ -331,12 +376,12 @@ public:
                 const scalar g0 = rdf_.g0(a, maxPacking_);
                 const GranularState s{a, dp_, rhoS_, 1.0, restitution_, g0};
                 k.g0[i] = g0;
-                k.p1[i] = solidsPressure(s);
-                k.mu1[i] = solidsShearViscosity(s);
+                k.p1[i] = pressure_.pressure(s);
+                k.mu1[i] = viscosity_.shearViscosity(s);
                 k.lambda1[i] = solidsBulkViscosity(s);
-                k.kappa1[i] = granularConductivity(s);
-                k.gamma01[i] = collisionalDissipationRate(s);
-                k.gamma11[i] = collisionalDissipationDivergenceCoefficient(s);
+                k.kappa1[i] = conductivity_.conductivity(s);
+                k.gamma01[i] = dissipation_.rate(s);
+                k.gamma11[i] = dissipation_.divergenceCoefficient(s);
 
                 // d(P_s/theta)/d alpha from the closure alone: P_s is
                 // quadratic in alpha at fixed g0 (3-point difference is
@@ -427,6 +472,39 @@ public:
         }
         Pf.correctBoundaryConditions();
         dPf.correctBoundaryConditions();
+    }
+
+
+    //- Frictional shear viscosity mu_f (Schaeffer) from P_f and the
+    //  solids strain rate; untouched (zero) when frictionalViscosity is none.
+    void frictionalViscosity
+    (
+        const volScalarField& Pf,
+        const volVectorField& Us,
+        volScalarField& muF
+    ) const
+    {
+        if (!friction_->viscous())
+        {
+            return;
+        }
+        const volTensorField gradUs(fvc::grad(Us));
+        label celli = 0;
+        try
+        {
+            forAll(muF, i)
+            {
+                celli = i;
+                muF[i] = friction_->viscosity(Pf[i], symm(gradUs[i]));
+            }
+        }
+        catch (const ::denseBed::ClosureError& err)
+        {
+            FatalErrorInFunction
+                << "frictional viscosity rejected the state at cell " << celli << nl
+                << "    " << err.what() << exit(FatalError);
+        }
+        muF.correctBoundaryConditions();
     }
 
 

@@ -4,6 +4,7 @@
 models.updateKtgf(alpha1, ktgf);
 models.updateBeta(alpha1, U2, U1, beta);
 models.frictionalPressure(alpha1, Pf, dPf);
+models.frictionalViscosity(Pf, U1, muF);
 
 if (!models.transportTheta())
 {

@@ -28,3 +28,8 @@ set_tests_properties(denseTfmFoam.injectionBubble PROPERTIES LABELS "foam;tfm;so
 add_test(NAME denseTfmFoam.johnsonJacksonWalls COMMAND ${_d}/run_jj_walls.sh ${_bin})
 set_tests_properties(denseTfmFoam.johnsonJacksonWalls PROPERTIES LABELS "foam;tfm;solver"
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)
+# Kinetic-theory families and the Schaeffer frictional viscosity selected by name: bounded, named in the
+# log, and each changes the solution.
+add_test(NAME denseTfmFoam.closureFamilies COMMAND ${_d}/run_closure_families.sh ${_bin})
+set_tests_properties(denseTfmFoam.closureFamilies PROPERTIES LABELS "foam;tfm;solver"
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 400)

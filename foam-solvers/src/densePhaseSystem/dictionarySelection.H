@@ -3,8 +3,8 @@
 -------------------------------------------------------------------------------
 Description
     What both continuum solvers read the same way from their properties
-    dictionary: a positive number, the drag law and the radial distribution
-    by name (the closures library's lists; a bad name is a FatalIOError that
+    dictionary: a positive number, the drag law, the radial distribution and
+    the kinetic-theory closures by name (the closures library's lists; a bad name is a FatalIOError that
     names the file, the key and the valid values), and the patches whose
     pressure is fixedFluxPressure.
 
@@ -17,6 +17,7 @@ Description
 #include "fixedFluxPressureFvPatchScalarField.H"
 
 #include "denseBed/closures/drag/DragLaws.h"
+#include "denseBed/closures/kineticTheory/KineticTheoryModels.h"
 #include "denseBed/closures/kineticTheory/RadialDistributions.h"
 
 namespace Foam
@@ -88,6 +89,33 @@ inline ::denseBed::closures::kineticTheory::RadialDistributionModel selectRadial
             << kt::radialDistributionNames().c_str() << exit(FatalIOError);
     }
     return kt::defaultRadialDistributionModel();
+}
+
+//- A kinetic-theory family member named by key (default: the thesis's, the
+//  table's first entry); find and names are the closures library's
+template<class Entry, class Find, class Names>
+inline Entry selectKineticTheoryModel
+(
+    const dictionary& d,
+    const word& file,
+    const word& key,
+    Find find,
+    Names names,
+    const Entry& thesis
+)
+{
+    const word name = d.getOrDefault<word>(key, thesis.name);
+    try
+    {
+        return find(name);
+    }
+    catch (const ::denseBed::ClosureError&)
+    {
+        FatalIOErrorInFunction(d)
+            << file << ": " << key << " " << name << " is unknown; valid values: "
+            << names().c_str() << exit(FatalIOError);
+    }
+    return thesis;
 }
 
 //- Patches with prescribed phase fluxes: p is fixedFluxPressure there

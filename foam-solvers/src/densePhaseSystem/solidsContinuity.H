@@ -6,7 +6,8 @@ Description
         d(alpha_i)/dt + div(alpha_i phi_i) = 0,
     solved in three stages (docs/tfm.md, docs/mfm.md):
     1. an explicit MULES step per phase with the flux of the last pressure
-       solve, bounded to [0, alphaMax] (scheme div(phi.<i>,alpha.<i>));
+       solve, bounded to [0, alphaMax] (scheme div(phi.<i>,alpha.<i>)) about
+       the upwind flux of the divergence-free mixture flux phi;
     2. the implicit solids-pressure correction per phase: phi_i carries the
        solids-stress force at the old alpha; its change to the new alpha is
        made implicit,
@@ -35,16 +36,43 @@ namespace Foam
 namespace densePhase
 {
 
-//- Stage 1: explicit bounded MULES step of one phase (alpha becomes alpha*)
+//- Stage 1: explicit bounded MULES step of one phase (alpha becomes alpha*).
+//  The high-order flux is the phase's own, alpha_f phiPhase; the bounded
+//  (upwind) base flux MULES limits it against is that of the mixture flux
+//  phi, which is divergence-free, so that the upwind base respects the local
+//  extrema and the limited step keeps 0 <= alpha* <= alphaMax (as
+//  twoPhaseEulerFoam's phic formulation does).  With the phase's own flux as
+//  the base, a converging solids flux made the upwind part alone overfill:
+//  alpha* 0.647 from 0.589 at Co 0.18 (docs/tfm.md).
 inline void explicitSolidsStep
 (
     volScalarField& alpha,
+    const surfaceScalarField& phiPhase,
     const surfaceScalarField& phi,
     surfaceScalarField& alphaPhi,
     const scalarField& alphaMax
 )
 {
-    alphaPhi = fvc::flux(phi, alpha, "div(" + phi.name() + ',' + alpha.name() + ')');
+    alphaPhi = fvc::flux
+    (
+        phiPhase, alpha, "div(" + phiPhase.name() + ',' + alpha.name() + ')'
+    );
+    // MULES bounds alpha by the local extrema of the neighbours, widened by
+    // extremaCoeff (fvSolution, the alpha solver's dictionary) times
+    // (alphaMax - 0).  v1912's default 0 would forbid any compaction above
+    // the initial maximum (a bed set at 0.55 stays <= 0.55, 3% too tall on
+    // the fluidisedBed case); denseBed's default 1 leaves [0, alphaMax] as
+    // the only bound.  A value in fvSolution takes precedence.
+    {
+        dictionary& controls =
+            const_cast<dictionary&>(alpha.mesh().solverDict(alpha.name()));
+        if (!controls.found("extremaCoeff"))
+        {
+            controls.add("extremaCoeff", 1.0);
+            Info<< alpha.name() << ": MULES extremaCoeff 1 (the bounds are [0, alphaMax]; "
+                << "set extremaCoeff in system/fvSolution to change it)" << endl;
+        }
+    }
     MULES::explicitSolve
     (
         geometricOneField(),

@@ -4,6 +4,7 @@
 #include "volFields.H"
 
 #include "denseBed/closures/core/ClosureError.h"
+#include "denseBed/closures/kineticTheory/KineticTheoryModels.h"
 #include "denseBed/closures/kineticTheory/Viscosity.h"
 #include "denseBed/closures/kineticTheory/WallBoundary.h"
 
@@ -83,6 +84,11 @@ void Foam::johnsonJacksonSlipFvPatchVectorField::updateCoeffs()
     const scalar e = props.get<scalar>("restitution");
     const scalar alphaMax = props.get<scalar>("maxPacking");
     const kt::RadialDistributionModel rdf = kt::findRadialDistribution(props.get<word>("radialDistribution"));
+    // The solver's viscosity family (tfmModels.H reads the same key, with the same default).
+    const kt::ShearViscosityModel viscosity = kt::findShearViscosityModel
+    (
+        props.getOrDefault<word>("viscosityModel", kt::shearViscosityTable().front().name)
+    );
 
     const scalarField& alpha = patch().lookupPatchField<volScalarField, scalar>("alpha.solids");
     const scalarField& theta = patch().lookupPatchField<volScalarField, scalar>("Theta");
@@ -96,7 +102,7 @@ void Foam::johnsonJacksonSlipFvPatchVectorField::updateCoeffs()
             const scalar a = min(max(alpha[facei], 0.0), 0.999*alphaMax);
             const kt::GranularState s = kt::granularState(a, d, rho, max(theta[facei], 0.0), e, alphaMax, rdf);
             const scalar c = kt::johnsonJacksonSlipCoefficient(s, specularity_, alphaMax);
-            f[facei] = kt::partialSlipFraction(c, kt::solidsShearViscosity(s), 1.0/deltaCoeffs[facei]);
+            f[facei] = kt::partialSlipFraction(c, viscosity.shearViscosity(s), 1.0/deltaCoeffs[facei]);
         }
     }
     catch (const ::denseBed::ClosureError& err)

@@ -27,4 +27,19 @@ inline double granularConductivity(const GranularState& s,
     return requireFinite(where, "kappa_s", kinetic + collisional);
 }
 
+// Gidaspow (1994), ch. 9: the form above at c_kappa = 1 (strict first Sonine approximation).
+inline double gidaspowGranularConductivity(const GranularState& s) { return granularConductivity(s, 1.0); }
+// kappa_s = 15 eps rho d sqrt(pi theta) / (4 (41 - 33 eta))
+//           [1 + (12/5) eta^2 (4 eta - 3) eps g0 + (16/(15 pi)) (41 - 33 eta) eta eps g0],  eta = (1 + e)/2;
+// Syamlal, Rogers & O'Brien (1993), MFIX theory guide.
+inline double syamlalGranularConductivity(const GranularState& s) {
+    constexpr const char* where = "kineticTheory::syamlalGranularConductivity";
+    checkGranularState(where, s);
+    const double e = s.solidsFraction, g0 = s.radialDistribution, eta = 0.5 * (1.0 + s.restitution);
+    const double a = 41.0 - 33.0 * eta;
+    return requireFinite(where, "kappa_s",
+                         15.0 * e * s.density * s.diameter * std::sqrt(pi * s.granularTemperature) / (4.0 * a) *
+                             (1.0 + 2.4 * eta * eta * (4.0 * eta - 3.0) * e * g0 +
+                              16.0 / (15.0 * pi) * a * eta * e * g0));
+}
 }  // namespace denseBed::closures::kineticTheory

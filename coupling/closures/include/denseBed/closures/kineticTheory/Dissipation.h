@@ -37,4 +37,10 @@ inline double collisionalDissipation(const GranularState& s, double velocityDive
                              collisionalDissipationDivergenceCoefficient(s) * velocityDivergence);
 }
 
+// Jenkins & Savage (1983), J. Fluid Mech. 130, 187: gamma_s = 12 (1 - e^2) eps^2 rho g0 theta^3/2 / (d sqrt(pi)),
+// the rate above without the div(u_s) term, so gamma1 = 0 [Pa] (OpenFOAM's kineticTheory uses this form).
+inline double jenkinsSavageDivergenceCoefficient(const GranularState& s) {
+    checkGranularState("kineticTheory::jenkinsSavageDivergenceCoefficient", s);
+    return 0.0;
+}
 }  // namespace denseBed::closures::kineticTheory

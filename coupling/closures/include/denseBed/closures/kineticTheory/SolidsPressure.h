@@ -14,4 +14,13 @@ inline double solidsPressure(const GranularState& s) {
                              s.granularTemperature);
 }
 
+// P_s = 2 (1 + e) eps^2 rho g0 theta [Pa] (collisional part only, no kinetic eps rho theta term);
+// Syamlal, Rogers & O'Brien (1993), MFIX documentation, theory guide, DOE/METC-94/1004.
+inline double syamlalRogersOBrienSolidsPressure(const GranularState& s) {
+    checkGranularState("kineticTheory::syamlalRogersOBrienSolidsPressure", s);
+    const double e = s.solidsFraction;
+    return requireFinite("kineticTheory::syamlalRogersOBrienSolidsPressure", "P_s",
+                         2.0 * (1.0 + s.restitution) * e * e * s.density * s.radialDistribution *
+                             s.granularTemperature);
+}
 }  // namespace denseBed::closures::kineticTheory

@@ -35,4 +35,20 @@ inline double solidsShearViscosity(const GranularState& s, double sonineFactor =
     return requireFinite(where, "mu_s", kinetic + collisional);
 }
 
+// Gidaspow (1994), "Multiphase flow and fluidization", ch. 9: the form above with the strict first
+// Sonine approximation (c_mu = 1); the two differ only in that factor.
+inline double gidaspowShearViscosity(const GranularState& s) { return solidsShearViscosity(s, 1.0); }
+// mu_s = eps rho d sqrt(pi theta) / (6 (3 - e)) [1 + (2/5)(1 + e)(3e - 1) eps g0]
+//        + (4/5) eps^2 rho d g0 (1 + e) sqrt(theta/pi)   [Pa s];
+// Syamlal, Rogers & O'Brien (1993), MFIX theory guide (no dilute 1/g0 term: mu_s -> 0 as eps -> 0).
+inline double syamlalShearViscosity(const GranularState& s) {
+    constexpr const char* where = "kineticTheory::syamlalShearViscosity";
+    checkGranularState(where, s);
+    const double e = s.solidsFraction, g0 = s.radialDistribution, r = s.restitution;
+    const double kinetic = e * s.density * s.diameter * std::sqrt(pi * s.granularTemperature) / (6.0 * (3.0 - r)) *
+                           (1.0 + 0.4 * (1.0 + r) * (3.0 * r - 1.0) * e * g0);
+    const double collisional =
+        0.8 * e * e * s.density * s.diameter * g0 * (1.0 + r) * std::sqrt(s.granularTemperature / pi);
+    return requireFinite(where, "mu_s", kinetic + collisional);
+}
 }  // namespace denseBed::closures::kineticTheory
