@@ -46,14 +46,17 @@ target_link_libraries(denseFoamModels PUBLIC
 target_compile_options(denseFoamModels PRIVATE -Wno-unused-parameter)
 
 # libdenseBoundaryConditions: boundary conditions of the thesis cases (orificeInletVelocity: the
-# chapter-4 background inlet plus a timed orifice jet; johnsonJacksonSlip: the solids partial-slip
-# wall of the TFM), linked into the three solvers below.
+# chapter-4 background inlet plus a timed orifice jet; johnsonJacksonSlip and johnsonJacksonTheta: the
+# solids partial-slip and granular-energy walls of the TFM), linked into the three solvers below.
 add_library(denseBoundaryConditions SHARED
   src/boundaryConditions/orificeInletVelocity/orificeInletVelocityFvPatchVectorField.C
-  src/boundaryConditions/johnsonJacksonSlip/johnsonJacksonSlipFvPatchVectorField.C)
+  src/boundaryConditions/johnsonJacksonSlip/johnsonJacksonSlipFvPatchVectorField.C
+  src/boundaryConditions/johnsonJacksonTheta/johnsonJacksonThetaFvPatchScalarField.C)
 target_include_directories(denseBoundaryConditions PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/boundaryConditions/orificeInletVelocity
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/boundaryConditions/johnsonJacksonSlip)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/boundaryConditions/tfmWallState
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/boundaryConditions/johnsonJacksonSlip
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/boundaryConditions/johnsonJacksonTheta)
 target_link_libraries(denseBoundaryConditions PUBLIC OpenFOAM::core denseBed::closures)
 target_compile_options(denseBoundaryConditions PRIVATE -Wno-unused-parameter -Wno-old-style-cast)
 

@@ -33,3 +33,8 @@ set_tests_properties(denseTfmFoam.johnsonJacksonWalls PROPERTIES LABELS "foam;tf
 add_test(NAME denseTfmFoam.closureFamilies COMMAND ${_d}/run_closure_families.sh ${_bin})
 set_tests_properties(denseTfmFoam.closureFamilies PROPERTIES LABELS "foam;tfm;solver"
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 400)
+# Johnson-Jackson granular-energy walls: (0, e_w 1) = zeroGradient bitwise, dissipating walls below the cell
+# value, producing walls above it.
+add_test(NAME denseTfmFoam.johnsonJacksonTheta COMMAND ${_d}/run_jj_theta.sh ${_bin})
+set_tests_properties(denseTfmFoam.johnsonJacksonTheta PROPERTIES LABELS "foam;tfm;solver"
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)

@@ -5,31 +5,12 @@ the solids wall condition: `slip`, johnsonJacksonSlip with specularity 0, and wi
   * partial slip: where the cell next to the wall holds solids (alpha > 0.05) and moves along it,
     0 < u_w / u_c < 1 for the tangential component, and the slip is smaller at specularity 1 than at 0.1.
 Prints PASS or FAIL lines."""
-import re
 import sys
 
-from foamfield import read_internal
+from foamfield import patch_values, read_internal, wall_cells
 
 work, t = sys.argv[1], sys.argv[2]
 fails = []
-
-
-def patch_values(path, name):
-    text = open(path).read()
-    block = text[text.index("boundaryField"):]
-    block = block[re.search(r"\b%s\b\s*\{" % name, block).end():]
-    m = re.search(r"value\s+nonuniform\s+List<vector>\s*(\d+)\s*\(", block)
-    return [tuple(float(x) for x in v.split()) for v in re.findall(r"\(([^()]*)\)", block[m.end():])[: int(m.group(1))]]
-
-
-def wall_cells(case):
-    b = open(f"{case}/constant/polyMesh/boundary").read()
-    m = re.search(r"walls\s*\{[^}]*nFaces\s+(\d+);[^}]*startFace\s+(\d+);", b)
-    n, start = int(m.group(1)), int(m.group(2))
-    owner = open(f"{case}/constant/polyMesh/owner").read()
-    owner = owner[owner.index("(", owner.index("FoamFile") + 1 + owner[owner.index("FoamFile"):].index("}")) + 1:]
-    cells = [int(x) for x in owner.split(")")[0].split()]
-    return cells[start:start + n]
 
 
 def fields(case):

@@ -43,4 +43,18 @@ TEST(JohnsonJacksonWall, BadInput) {
     EXPECT_THROW(partialSlipFraction(1.0, 1.0, 0.0), ClosureError);
 }
 
+// Granular energy at the wall: G = c u^2 with the slip coefficient above (u = 0.3 m/s):
+// 477.256 x 0.09 = 42.953 W/m^2; D = sqrt(3) pi (1 - 0.81) 2526 x 0.5 x 5 x 0.01^1.5 / 2.4 = 2.7204 W/m^2.
+TEST(JohnsonJacksonWall, EnergyFluxHandValues) {
+    const GranularState s = state(0.5, 0.01, 5.0);
+    EXPECT_NEAR(johnsonJacksonWallEnergyProduction(s, 0.5, 0.6, 0.3), 42.953036194, 1e-7);
+    EXPECT_NEAR(johnsonJacksonWallDissipation(s, 0.9, 0.6), 2.720358959, 1e-7);
+    EXPECT_EQ(johnsonJacksonWallDissipation(s, 1.0, 0.6), 0.0);            // elastic walls
+    EXPECT_EQ(johnsonJacksonWallEnergyProduction(s, 0.0, 0.6, 0.3), 0.0);  // specular walls
+    EXPECT_NEAR(johnsonJacksonWallDissipation(state(0.5, 0.04, 5.0), 0.9, 0.6) /
+                    johnsonJacksonWallDissipation(s, 0.9, 0.6), 8.0, 1e-12);  // theta^3/2
+    EXPECT_THROW(johnsonJacksonWallDissipation(s, 1.1, 0.6), ClosureError);
+    EXPECT_THROW(johnsonJacksonWallEnergyProduction(s, 0.5, 0.6, -1.0), ClosureError);
+}
+
 }  // namespace

@@ -2,10 +2,9 @@
 #include "addToRunTimeSelectionTable.H"
 #include "IOdictionary.H"
 #include "volFields.H"
+#include "tfmWallState.H"
 
 #include "denseBed/closures/core/ClosureError.h"
-#include "denseBed/closures/kineticTheory/KineticTheoryModels.h"
-#include "denseBed/closures/kineticTheory/Viscosity.h"
 #include "denseBed/closures/kineticTheory/WallBoundary.h"
 
 Foam::johnsonJacksonSlipFvPatchVectorField::johnsonJacksonSlipFvPatchVectorField
@@ -70,26 +69,7 @@ void Foam::johnsonJacksonSlipFvPatchVectorField::updateCoeffs()
 {
     if (updated()) return;
     namespace kt = ::denseBed::closures::kineticTheory;
-    const objectRegistry& db = this->db();
-    if (!db.foundObject<IOdictionary>("tfmProperties"))
-    {
-        FatalErrorInFunction
-            << "johnsonJacksonSlip on patch " << patch().name() << " of " << internalField().name()
-            << " needs constant/tfmProperties (a denseTfmFoam case)" << exit(FatalError);
-    }
-    const dictionary& props = db.lookupObject<IOdictionary>("tfmProperties");
-    const dictionary& particles = props.subDict("particles");
-    const scalar d = particles.get<scalar>("diameter");
-    const scalar rho = particles.get<scalar>("density");
-    const scalar e = props.get<scalar>("restitution");
-    const scalar alphaMax = props.get<scalar>("maxPacking");
-    const kt::RadialDistributionModel rdf = kt::findRadialDistribution(props.get<word>("radialDistribution"));
-    // The solver's viscosity family (tfmModels.H reads the same key, with the same default).
-    const kt::ShearViscosityModel viscosity = kt::findShearViscosityModel
-    (
-        props.getOrDefault<word>("viscosityModel", kt::shearViscosityTable().front().name)
-    );
-
+    const tfmWallState wall(this->db(), patch(), "johnsonJacksonSlip");
     const scalarField& alpha = patch().lookupPatchField<volScalarField, scalar>("alpha.solids");
     const scalarField& theta = patch().lookupPatchField<volScalarField, scalar>("Theta");
     const scalarField& deltaCoeffs = patch().deltaCoeffs();
@@ -98,11 +78,9 @@ void Foam::johnsonJacksonSlipFvPatchVectorField::updateCoeffs()
     {
         forAll(f, facei)
         {
-            // As the solver's closures: alpha within [0, 0.999 maxPacking], theta >= 0.
-            const scalar a = min(max(alpha[facei], 0.0), 0.999*alphaMax);
-            const kt::GranularState s = kt::granularState(a, d, rho, max(theta[facei], 0.0), e, alphaMax, rdf);
-            const scalar c = kt::johnsonJacksonSlipCoefficient(s, specularity_, alphaMax);
-            f[facei] = kt::partialSlipFraction(c, viscosity.shearViscosity(s), 1.0/deltaCoeffs[facei]);
+            const kt::GranularState s = wall.at(alpha[facei], theta[facei]);
+            const scalar c = kt::johnsonJacksonSlipCoefficient(s, specularity_, wall.maxPacking);
+            f[facei] = kt::partialSlipFraction(c, wall.viscosity.shearViscosity(s), 1.0/deltaCoeffs[facei]);
         }
     }
     catch (const ::denseBed::ClosureError& err)

@@ -1,5 +1,5 @@
 #pragma once
-// Solids wall boundary of the TFM: the Johnson & Jackson (1987) partial-slip condition.
+// Solids wall boundary of the TFM: the Johnson & Jackson (1987) partial-slip and granular-energy conditions.
 #include <cmath>
 
 #include "denseBed/closures/core/ClosureError.h"
@@ -33,6 +33,27 @@ inline double partialSlipFraction(double slipCoefficient, double shearViscosity,
     requirePositive(where, "wallDistance", wallDistance);
     const double denominator = slipCoefficient + shearViscosity / wallDistance;
     return denominator > 0.0 ? slipCoefficient / denominator : 0.0;
+}
+
+// Johnson & Jackson (1987), granular energy at the wall (their Eq. for the fluctuation energy flux):
+//   kappa_s dtheta/dn = G - D (n out of the flow), the production by slip
+//   G = pi sqrt(3) phi' rho_s eps_s g0 sqrt(theta) u_slip^2 / (6 eps_max)   [W/m^2]
+// and the dissipation by inelastic particle-wall collisions
+//   D = sqrt(3) pi (1 - e_w^2) rho_s eps_s g0 theta^(3/2) / (4 eps_max)      [W/m^2],
+// theta in m^2/s^2, u_slip the solids speed relative to the wall, e_w the particle-wall restitution.
+inline double johnsonJacksonWallEnergyProduction(const GranularState& s, double specularity, double maxPacking,
+                                                 double slipSpeed) {
+    requireNonNegative("kineticTheory::johnsonJacksonWallEnergyProduction", "slipSpeed", slipSpeed);
+    return johnsonJacksonSlipCoefficient(s, specularity, maxPacking) * slipSpeed * slipSpeed;
+}
+inline double johnsonJacksonWallDissipation(const GranularState& s, double wallRestitution, double maxPacking) {
+    constexpr const char* where = "kineticTheory::johnsonJacksonWallDissipation";
+    checkGranularState(where, s);
+    requireInRange(where, "wallRestitution", wallRestitution, 0.0, 1.0, "[0, 1]");
+    requireInRangeHalfOpen(where, "maxPacking", maxPacking, 0.0, 1.0, "(0, 1)");
+    requirePositive(where, "maxPacking", maxPacking);
+    return std::sqrt(3.0) * pi * (1.0 - wallRestitution * wallRestitution) * s.density * s.solidsFraction *
+           s.radialDistribution * std::pow(s.granularTemperature, 1.5) / (4.0 * maxPacking);
 }
 
 }  // namespace denseBed::closures::kineticTheory
