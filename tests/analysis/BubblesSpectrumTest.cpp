@@ -177,6 +177,47 @@ TEST(Spectrum, MatchesADirectDft) {
     }
 }
 
+// A sine of known frequency on a linear ramp (a segregating s(t)): with the mean removed only, the ramp's
+// 1/k spectrum dominates and the dominant bin is the lowest one; with the line removed it is the sine's.
+TEST(Spectrum, LinearDetrendFindsTheSineOnARamp) {
+    const double dt = 0.01, f0 = 3.0, A = 0.05;
+    std::vector<double> x(1000);   // 10 s, bins 0.1 Hz apart; 3 Hz on a bin
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const double t = static_cast<double>(i) * dt;
+        x[i] = 0.1 + 0.04 * t + A * std::sin(2 * pi * f0 * t);   // ramp 0.4 over the window, 8 x the sine
+    }
+    Spectrum mean = amplitudeSpectrum(x, dt, Detrend::Mean);
+    EXPECT_NE(mean.dominantFrequency, f0);
+    EXPECT_DOUBLE_EQ(mean.dominantFrequency, 0.1);   // the ramp's lowest bin
+    Spectrum lin = amplitudeSpectrum(x, dt, Detrend::Linear);
+    EXPECT_DOUBLE_EQ(lin.dominantFrequency, f0);
+    EXPECT_NEAR(lin.dominantAmplitude, A, 0.02 * A);   // the sine's own line fit leaks little
+    EXPECT_NEAR(lin.amplitude[0], 0.0, 1e-12);
+    // the residuals of the fit of an exact line are zero
+    std::vector<double> line(101);
+    for (std::size_t i = 0; i < line.size(); ++i) line[i] = 2.0 - 0.3 * static_cast<double>(i);
+    for (double r : removeLinearTrend(line)) EXPECT_NEAR(r, 0.0, 1e-12);
+}
+
+TEST(Spectrum, DetrendMeanIsTheDefaultBitwiseAndNoneKeepsTheMean) {
+    std::mt19937 rng(5);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::vector<double> x(64);
+    for (double& v : x) v = 3.0 + n(rng);
+    Spectrum def = amplitudeSpectrum(x, 0.1), mean = amplitudeSpectrum(x, 0.1, Detrend::Mean);
+    ASSERT_EQ(def.amplitude.size(), mean.amplitude.size());
+    for (std::size_t k = 0; k < def.amplitude.size(); ++k) EXPECT_EQ(def.amplitude[k], mean.amplitude[k]);
+    EXPECT_EQ(def.refinedFrequency, mean.refinedFrequency);
+    Spectrum none = amplitudeSpectrum(x, 0.1, Detrend::None);
+    double m = 0.0;
+    for (double v : x) m += v / 64.0;
+    EXPECT_NEAR(none.amplitude[0], m, 1e-12);       // DC bin holds the mean
+    for (std::size_t k = 1; k < def.amplitude.size(); ++k) EXPECT_NEAR(none.amplitude[k], def.amplitude[k], 1e-12);
+    EXPECT_EQ(parseDetrend("linear"), Detrend::Linear);
+    EXPECT_EQ(parseDetrend("none"), Detrend::None);
+    EXPECT_THROW(parseDetrend("quadratic"), AnalysisError);
+}
+
 TEST(Spectrum, BadInput) {
     EXPECT_THROW(amplitudeSpectrum({1, 2, 3}, 0.1), AnalysisError);
     EXPECT_THROW(uniformInterval({0.0, 0.1, 0.25, 0.3}), AnalysisError);

@@ -14,6 +14,18 @@ add_cli_test(analyse.temperatureCsv "\n0,1,4,6\\.47636e-08,0\\.0145086,6\\.47636
 add_cli_test(analyse.bubblesGrid "0\\.1,0,316,0\\.000313492,0\\.0199788,0\\.02,0\\.02,nan,no"
   analyse bubbles ${ana_data}/bubble/0.1/alpha.air --grid 40,40,0,0.04,0,0.04 --csv)
 add_cli_test(analyse.spectrumSine "1000 +0\\.01 +0\\.1 +2\\.5 +2\\.5 +150" analyse spectrum ${ana_data}/series.csv --column dp)
+# --detrend: ramp_sine.csv is s = 0.1 + 0.04 t + 0.05 sin(2 pi 3 t), 1000 samples 0.01 s apart. With the
+# mean removed (the default, also --detrend mean) the ramp's lowest bin (0.1 Hz) dominates; with the
+# least-squares line removed the 3 Hz sine does, amplitude 0.05 (-0.07%). series.csv keeps 2.5 Hz.
+add_cli_test(analyse.spectrumRampMean "1000 +0\\.01 +0\\.1 +0\\.1 +0\\.116667 +0\\.127324" analyse spectrum ${ana_data}/ramp_sine.csv --column s)
+add_cli_test(analyse.spectrumRampDetrendMean "1000 +0\\.01 +0\\.1 +0\\.1 +0\\.116667 +0\\.127324"
+  analyse spectrum ${ana_data}/ramp_sine.csv --column s --detrend mean)
+add_cli_test(analyse.spectrumRampDetrendLinear "1000 +0\\.01 +0\\.1 +3 +3 +0\\.0499664"
+  analyse spectrum ${ana_data}/ramp_sine.csv --column s --detrend linear)
+add_cli_test(analyse.spectrumSineDetrendLinear "1000 +0\\.01 +0\\.1 +2\\.5 +2\\.5 +149\\.855"
+  analyse spectrum ${ana_data}/series.csv --column dp --detrend linear)
+add_cli_fail_test(analyse.spectrumBadDetrend "--detrend 'quadratic': expected none, mean or linear"
+  analyse spectrum ${ana_data}/ramp_sine.csv --column s --detrend quadratic)
 add_cli_test(analyse.render "wrote .*analyse-render\\.png \\(400 x 800 px, timestep 1000, 8 particles\\)"
   analyse render ${ana_data}/bed.dump --snapshot 1 --ppm 20000 --image ${CMAKE_CURRENT_BINARY_DIR}/analyse-render.png)
 set_tests_properties(cli.analyse.render PROPERTIES FIXTURES_SETUP analyseRender)

@@ -12,7 +12,9 @@ From run/<variant>/bed/post/bed.dump (type 1 = 1.5 mm, type 2 = 2.5 mm), every s
   3. DIA on the images: `denseBed analyse dia` (HSV, Table 3.2 classes, cells, Eq. 3.21 apparent
      fraction, the binary calibration Eq. 3.15 with the thesis' 1.5/2.5 mm coefficients, Eq. 3.19
      heights, s with the known x_small), in the settings listed in SETTINGS; the first is the headline;
-  4. spectra of s_DIA and s_exact from t_min (`denseBed analyse spectrum`): dominant frequencies.
+  4. spectra of s_DIA and s_exact from t_min (`denseBed analyse spectrum --detrend linear`: the
+     least-squares line is removed first, since s rises over the window and its trend would otherwise
+     fill the lowest bins): dominant frequencies; the mean-only ones as *_meanonly for comparison.
 Writes summary.csv, segregation.csv (t, s_exact, s_DIA of every setting, x_large), spectrum_*.csv,
 segregation.png (s(t) of both) and snapshots.png (four of the renders).
 """
@@ -129,11 +131,15 @@ with open(os.path.join(out, "segregation.csv"), "w") as f:
         w.writerow(["%.6g" % t, "%.6g" % s_exact[k]] + ["%.6g" % dia[n][k][0] for n, *_ in SETTINGS] +
                    ["%.6g" % dia[n][k][1] for n, *_ in SETTINGS])
 
-# 4. spectra from t_min (the CLI: n-point FFT of the mean-removed signal, dominant bin refined)
-def spectrum(column, tag):
+# 4. spectra from t_min (the CLI: n-point FFT of the detrended signal, dominant bin refined); the linear
+#    trend is removed (--detrend linear): s(t) of a segregating bed climbs over the window
+def spectrum(column, tag, detrend="linear"):
     """(dominant bin [Hz], parabolic refinement [Hz]) of a column of segregation.csv from t_min."""
-    rows = table(cli(["spectrum", os.path.join(out, "segregation.csv"), "--time", "time[s]", "--column", column,
-                      "--from", repr(tmin), "--out", os.path.join(out, "spectrum_%s.csv" % tag), "--csv"]))
+    args = ["spectrum", os.path.join(out, "segregation.csv"), "--time", "time[s]", "--column", column,
+            "--from", repr(tmin), "--detrend", detrend, "--csv"]
+    if detrend == "linear":
+        args += ["--out", os.path.join(out, "spectrum_%s.csv" % tag)]
+    rows = table(cli(args))
     return float(rows[0]["f_dominant[Hz]"]), float(rows[0]["f_refined[Hz]"])
 
 
@@ -151,6 +157,9 @@ row("dominant_freq_dia", f_dia[0], "Hz")
 row("dominant_freq_exact", f_exact[0], "Hz")
 row("dominant_freq_dia_refined", f_dia[1], "Hz")
 row("dominant_freq_exact_refined", f_exact[1], "Hz")
+# the same with only the mean removed (what this tutorial reported before --detrend existed)
+row("dominant_freq_dia_meanonly", (spectrum("s_dia_%s" % SETTINGS[0][0], "dia", "mean") if len(window) > 2 else nan2)[0], "Hz")
+row("dominant_freq_exact_meanonly", (spectrum("s_exact", "exact", "mean") if len(window) > 2 else nan2)[0], "Hz")
 tw = times[window[-1]] - times[window[0]] + par["dump"] if window else float("nan")
 row("frequency_resolution", 1 / tw if tw > 0 else float("nan"), "Hz")
 row("dia_mean_bias", mean([dia[SETTINGS[0][0]][k][0] - s_exact[k] for k in window]), "-")
@@ -232,7 +241,7 @@ for tag, style in (("exact", "k-"), ("dia", "C0-")):
                    label="%s, dominant %s Hz" % (tag, values.get("dominant_freq_%s" % tag)))
 ax[1].set_xlabel("frequency [Hz]")
 ax[1].set_ylabel("amplitude of s")
-ax[1].set_title("spectra from %g s" % tmin, fontsize=9)
+ax[1].set_title("spectra from %g s, linear trend removed" % tmin, fontsize=9)
 ax[1].grid(True, alpha=0.3)
 ax[1].legend(fontsize=7)
 fig.suptitle("%d x 1.5 mm + %d x 2.5 mm glass, %g m wide, U = %g m/s, %s variant" %

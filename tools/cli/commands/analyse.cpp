@@ -105,11 +105,13 @@ const char* bubblesHelp =
 
 const char* spectrumHelp =
     "usage: denseBed analyse spectrum <series.csv> [options]\n"
-    "Amplitude spectrum (FFT, mean removed) of a uniformly sampled column and its dominant frequency\n"
-    "(models.md §6.6). The CSV has a header line; comma, tab or blank separated.\n"
+    "Amplitude spectrum (FFT of the detrended signal) of a uniformly sampled column and its dominant\n"
+    "frequency (models.md §6.6). The CSV has a header line; comma, tab or blank separated.\n"
     "  --time c       time column, name or 0-based index (default 0)\n"
     "  --column c     signal column (default 1)\n"
     "  --from t       use samples with time >= t [s] (default: all; the thesis uses t >= 3 s)\n"
+    "  --detrend d    none | mean | linear: what is removed before the FFT (default mean); linear removes\n"
+    "                 the least-squares line, for a signal with a trend (a segregating s(t))\n"
     "  --out f.csv    write the whole spectrum (frequency, amplitude)\n"
     "  --csv          CSV instead of an aligned table\n";
 
@@ -577,9 +579,13 @@ int spectrum(int argc, char** argv) {
     auto p = parse(cmd, argc, argv, {"csv", "help"});
     if (p.args->flag("help")) return std::cout << spectrumHelp << outputOptionsHelp, 0;
     const CliArgs& a = *p.args;
-    a.rejectUnknown({"time", "column", "from", "out", "h5", "plot"});
+    a.rejectUnknown({"time", "column", "from", "detrend", "out", "h5", "plot"});
     requireFiles(cmd, p);
     if (p.files.size() != 1) throw UsageError("denseBed " + cmd + ": expected one CSV file");
+    const std::string detrendWord = a.word("detrend", "mean");
+    if (detrendWord != "none" && detrendWord != "mean" && detrendWord != "linear")
+        throw UsageError("denseBed " + cmd + ": --detrend '" + detrendWord + "': expected none, mean or linear");
+    const q::Detrend detrend = q::parseDetrend(detrendWord);
     // A CSV table, or an HDF5 series written by --h5.
     const std::string& in = p.files[0];
     an::output::CsvTable table;
@@ -600,7 +606,7 @@ int spectrum(int argc, char** argv) {
             x.push_back(xAll[i]);
         }
     const double dt = q::uniformInterval(t);
-    auto s = q::amplitudeSpectrum(x, dt);
+    auto s = q::amplitudeSpectrum(x, dt, detrend);
     std::vector<std::vector<std::string>> spectrumRows;
     for (std::size_t k = 0; k < s.frequency.size(); ++k) spectrumRows.push_back({fmt(s.frequency[k], 10), fmt(s.amplitude[k], 10)});
     const std::vector<std::string> spectrumHeader{"frequency[Hz]", "amplitude"};
@@ -615,7 +621,8 @@ int spectrum(int argc, char** argv) {
     tab.print(a.flag("csv"));
     if (a.has("plot")) {
         PlotSpec plot{"frequency[Hz]", {"amplitude"}};
-        plot.title = "amplitude spectrum, dominant " + fmt(s.refinedFrequency) + " Hz";
+        plot.title = "amplitude spectrum, dominant " + fmt(s.refinedFrequency) + " Hz" +
+                     (detrend == q::Detrend::Mean ? "" : std::string(" (detrend ") + q::detrendName(detrend) + ")");
         plotTable(a.word("plot", ""), spectrumHeader, spectrumRows, plot);
     }
     return 0;

@@ -10,7 +10,43 @@
 
 namespace denseBed::analysis::quantities {
 
-Spectrum amplitudeSpectrum(const std::vector<double>& signal, double dt) {
+Detrend parseDetrend(const std::string& word) {
+    if (word == "none") return Detrend::None;
+    if (word == "mean") return Detrend::Mean;
+    if (word == "linear") return Detrend::Linear;
+    throw AnalysisError("spectrum: --detrend '" + word + "': expected none, mean or linear");
+}
+
+const char* detrendName(Detrend d) {
+    switch (d) {
+        case Detrend::None: return "none";
+        case Detrend::Mean: return "mean";
+        case Detrend::Linear: return "linear";
+    }
+    return "mean";
+}
+
+std::vector<double> removeLinearTrend(const std::vector<double>& signal) {
+    // Least squares on the centred index u_i = i - (n-1)/2 (sum u = 0): slope = sum u x / sum u^2,
+    // intercept = mean; the residuals x_i - mean - slope u_i.
+    const std::size_t n = signal.size();
+    std::vector<double> x(n);
+    if (n == 0) return x;
+    const double c = 0.5 * static_cast<double>(n - 1);
+    double mean = 0.0, sux = 0.0, suu = 0.0;
+    for (double v : signal) mean += v;
+    mean /= static_cast<double>(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double u = static_cast<double>(i) - c;
+        sux += u * (signal[i] - mean);
+        suu += u * u;
+    }
+    const double slope = suu > 0.0 ? sux / suu : 0.0;
+    for (std::size_t i = 0; i < n; ++i) x[i] = signal[i] - mean - slope * (static_cast<double>(i) - c);
+    return x;
+}
+
+Spectrum amplitudeSpectrum(const std::vector<double>& signal, double dt, Detrend detrend) {
     const std::size_t n = signal.size();
     if (n < 4) throw AnalysisError("spectrum: " + std::to_string(n) + " samples, expected at least 4");
     if (!(dt > 0.0) || !std::isfinite(dt)) throw AnalysisError("spectrum: sample interval must be > 0");
@@ -21,7 +57,12 @@ Spectrum amplitudeSpectrum(const std::vector<double>& signal, double dt) {
     }
     mean /= static_cast<double>(n);
     std::vector<double> x(n);
-    for (std::size_t i = 0; i < n; ++i) x[i] = signal[i] - mean;
+    if (detrend == Detrend::Linear)
+        x = removeLinearTrend(signal);
+    else if (detrend == Detrend::None)
+        x = signal;
+    else
+        for (std::size_t i = 0; i < n; ++i) x[i] = signal[i] - mean;
     Eigen::FFT<double> fft;
     std::vector<std::complex<double>> X;
     fft.fwd(X, x);
