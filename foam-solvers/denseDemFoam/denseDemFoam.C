@@ -9,7 +9,10 @@ Description
     constant gas density, PIMPLE; LIGGGHTS runs in the same process with
     denseBed's styles and sub-cycles the DEM each flow step. The drag law,
     void-fraction kernel and LIGGGHTS script are selected by name in
-    constant/couplingProperties. Serial for now.
+    constant/couplingProperties. Serial, or MPI-parallel with -parallel:
+    OpenFOAM's decomposePar decomposition for the gas, LIGGGHTS' own spatial
+    decomposition for the particles, particle data exchanged rank to rank
+    (cfdDemCoupling.H, docs/parallel.md).
 
 \*---------------------------------------------------------------------------*/
 
@@ -43,13 +46,6 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
     #include "createControl.H"
-
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "denseDemFoam runs serial for now (MPI decomposition is the next step)"
-            << exit(FatalError);
-    }
 
     #include "readGravitationalAcceleration.H"
     #include "createFields.H"

@@ -65,7 +65,8 @@ std::string temporaryName(const std::string& path) {
 // force of the overlap at the first DEM steps: at 20% of the diameter, at ~10 m/s, through the walls and
 // out of the gas mesh. The largest relative overlap allowed at creation is 1% of the smaller diameter
 // (a bed settled under gravity overlaps by ~1e-5 d), or the script's ${maxInitialOverlap}.
-// Serial check of the local particles (the coupling runs serial).
+// A check of the local particles of each rank: in a parallel run a pair across a LIGGGHTS subdomain
+// boundary is not checked (the rank that finds an overlap stops the run).
 void checkCreatedOverlaps(LAMMPS_NS::LAMMPS* lmp, const std::string& script) {
     using LAMMPS_NS::Atom;
     Atom* atom = lmp->atom;
@@ -215,7 +216,19 @@ void DemBridge::addDrag(const DragSettings& s) {
     command(line);
     const int index = lmp_->modify->find_fix("denseBedDrag");
     drag_ = static_cast<LAMMPS_NS::FixDragDense*>(lmp_->modify->fix[index]);
-    drag_->setGasFieldProvider(&gasField_);
+}
+
+DemBridge::GasArrays DemBridge::gasAtParticles(bool sauter) {
+    const auto a = drag_->atomGasField(sauter);
+    return {a.velocity, a.pressureGradient, a.voidFraction, a.sauterDiameter};
+}
+
+MPI_Comm DemBridge::comm() const { return lmp_->world; }
+
+int DemBridge::rank() const {
+    int r = 0;
+    MPI_Comm_rank(lmp_->world, &r);
+    return r;
 }
 
 void DemBridge::evolve(int steps) {

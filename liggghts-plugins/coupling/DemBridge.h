@@ -8,7 +8,6 @@
 #include <memory>
 #include <string>
 
-#include "denseBed/cfdDem/GasFieldProvider.h"
 
 namespace LAMMPS_NS {
 class LAMMPS;
@@ -39,7 +38,7 @@ public:
     double timestep() const;  // the DEM step of the script [s]
 
     // Appends `fix denseBedDrag all drag/dense model <law> ...` (after the script: the last post_force
-    // fix, as the exact drag update requires) and points it at gasField().
+    // fix, as the exact drag update requires); the coupling fills its per-atom gas values (gasAtParticles).
     void addDrag(const DragSettings& settings);
 
     // Advances the DEM `steps` steps with the gas field frozen.
@@ -61,8 +60,19 @@ public:
     const int* tags() const;           // [n] particle ids
     const double* dragCoefficients() const;  // K_a [kg/s] of the last DEM step
 
-    // What the drag fix reads; the coupling fills it (resize(localCount()) first).
-    cfdDem::PerParticleGasField& gasField() { return gasField_; }
+    // What the drag fix reads from the next evolve() on: per-atom arrays of the local particles, in local
+    // order, to be filled now (vectors [n][3], scalars [n]); the values move with their particle when the
+    // DEM migrates it to another rank inside the sub-cycle. sauterDiameter is read only if `sauter`.
+    struct GasArrays {
+        double* velocity;
+        double* pressureGradient;
+        double* voidFraction;
+        double* sauterDiameter;
+    };
+    GasArrays gasAtParticles(bool sauter);
+
+    MPI_Comm comm() const;
+    int rank() const;
 
 private:
     // Runs commandBefore + temporary name + commandAfter, then renames the temporary file to `path`.
@@ -70,7 +80,6 @@ private:
 
     LAMMPS_NS::LAMMPS* lmp_ = nullptr;
     LAMMPS_NS::FixDragDense* drag_ = nullptr;
-    cfdDem::PerParticleGasField gasField_;
 };
 
 }  // namespace denseBed::liggghts

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <exception>
 #include <sstream>
 #include <string>
@@ -85,6 +86,10 @@ FixDragDense::~FixDragDense() {
     atom->delete_callback(id, 0);
     memory->destroy(dragForce_);
     memory->destroy(dragCoefficient_);
+    memory->destroy(gasVelocity_);
+    memory->destroy(gasPressureGradient_);
+    memory->destroy(gasVoidFraction_);
+    memory->destroy(gasSauter_);
 }
 
 int FixDragDense::setmask() { return FixConst::POST_FORCE; }
@@ -226,19 +231,96 @@ void FixDragDense::grow_arrays(int nmax) {
     if (nmax <= capacity_) return;
     memory->grow(dragForce_, nmax, 3, "drag/dense:dragForce");
     memory->grow(dragCoefficient_, nmax, "drag/dense:dragCoefficient");
+    memory->grow(gasVelocity_, nmax, 3, "drag/dense:gasVelocity");
+    memory->grow(gasPressureGradient_, nmax, 3, "drag/dense:gasPressureGradient");
+    memory->grow(gasVoidFraction_, nmax, "drag/dense:gasVoidFraction");
+    memory->grow(gasSauter_, nmax, "drag/dense:gasSauter");
+    const double unset = std::numeric_limits<double>::quiet_NaN();
     for (int i = capacity_; i < nmax; ++i) {
         dragForce_[i][0] = dragForce_[i][1] = dragForce_[i][2] = 0.0;
         dragCoefficient_[i] = 0.0;
+        for (int c = 0; c < 3; ++c) gasVelocity_[i][c] = gasPressureGradient_[i][c] = 0.0;
+        gasVoidFraction_[i] = unset;
+        gasSauter_[i] = 0.0;
     }
     capacity_ = nmax;
     array_atom = dragForce_;
 }
 
 void FixDragDense::copy_arrays(int i, int j, int /*delflag*/) {
-    for (int c = 0; c < 3; ++c) dragForce_[j][c] = dragForce_[i][c];
+    for (int c = 0; c < 3; ++c) {
+        dragForce_[j][c] = dragForce_[i][c];
+        gasVelocity_[j][c] = gasVelocity_[i][c];
+        gasPressureGradient_[j][c] = gasPressureGradient_[i][c];
+    }
     dragCoefficient_[j] = dragCoefficient_[i];
+    gasVoidFraction_[j] = gasVoidFraction_[i];
+    gasSauter_[j] = gasSauter_[i];
 }
 
-double FixDragDense::memory_usage() { return 4.0 * sizeof(double) * capacity_; }
+namespace {
+constexpr int exchangeWidth = 12;  // drag force 3, K 1, u_g 3, grad p 3, eps_g 1, <d> 1
+}
+
+int FixDragDense::pack_exchange(int i, double* buf) {
+    int m = 0;
+    for (int c = 0; c < 3; ++c) buf[m++] = dragForce_[i][c];
+    buf[m++] = dragCoefficient_[i];
+    for (int c = 0; c < 3; ++c) buf[m++] = gasVelocity_[i][c];
+    for (int c = 0; c < 3; ++c) buf[m++] = gasPressureGradient_[i][c];
+    buf[m++] = gasVoidFraction_[i];
+    buf[m++] = gasSauter_[i];
+    return m;
+}
+
+int FixDragDense::unpack_exchange(int nlocal, double* buf) {
+    if (nlocal >= capacity_) grow_arrays(atom->nmax > nlocal ? atom->nmax : nlocal + 1);
+    int m = 0;
+    for (int c = 0; c < 3; ++c) dragForce_[nlocal][c] = buf[m++];
+    dragCoefficient_[nlocal] = buf[m++];
+    for (int c = 0; c < 3; ++c) gasVelocity_[nlocal][c] = buf[m++];
+    for (int c = 0; c < 3; ++c) gasPressureGradient_[nlocal][c] = buf[m++];
+    gasVoidFraction_[nlocal] = buf[m++];
+    gasSauter_[nlocal] = buf[m++];
+    return m;
+}
+
+double FixDragDense::memory_usage() { return static_cast<double>(exchangeWidth) * sizeof(double) * capacity_; }
+
+FixDragDense::AtomGas FixDragDense::atomGasField(bool sauter) {
+    if (atom->nmax > capacity_) grow_arrays(atom->nmax);
+    provider_ = &atomGas_;
+    atomSauter_ = sauter;
+    filledAtoms_ = static_cast<double>(atom->natoms);
+    const int n = atom->nlocal;
+    return {n ? gasVelocity_[0] : nullptr, n ? gasPressureGradient_[0] : nullptr, gasVoidFraction_, gasSauter_};
+}
+
+cfd::GasFieldView FixDragDense::AtomGasProvider::fields(const cfd::ParticleView& particles) {
+    FixDragDense& f = fix_;
+    if (static_cast<double>(f.atom->natoms) != f.filledAtoms_) {
+        std::ostringstream msg;
+        msg << "the gas values were filled for " << static_cast<long>(f.filledAtoms_) << " particles, the DEM now has "
+            << static_cast<long>(f.atom->natoms) << ": particles created or deleted inside a flow step (insert "
+            << "or delete them between flow steps, or none while coupled)";
+        throw denseBed::ClosureError(msg.str());
+    }
+    for (std::size_t i = 0; i < particles.count; ++i)
+        if (std::isnan(f.gasVoidFraction_[i]))
+            throw denseBed::ClosureError("particle " + std::to_string(particles.tag ? particles.tag[i] : static_cast<int>(i)) +
+                                         " has no gas values (created after the coupling filled them)");
+    cfd::GasFieldView v;
+    const int n = static_cast<int>(particles.count);
+    const cfd::UniformGasField& u = f.uniform_;
+    v.velocity = {n ? f.gasVelocity_[0] : nullptr, 3};
+    v.pressureGradient = {n ? f.gasPressureGradient_[0] : nullptr, 3};
+    v.voidFraction = {f.gasVoidFraction_, 1};
+    if (f.atomSauter_) v.sauterDiameter = {f.gasSauter_, 1};
+    gasDensity_ = u.gasDensity();
+    gasViscosity_ = u.gasViscosity();
+    v.gasDensity = {&gasDensity_, 0};
+    v.gasViscosity = {&gasViscosity_, 0};
+    return v;
+}
 
 }  // namespace LAMMPS_NS

@@ -17,6 +17,11 @@
 // Stored for the coupling (this step, local atoms): the drag force the gas must get back, excluding
 // -V_p grad p (dragForce(), extract("dragForce"), per-atom output f_ID[1..3]) and K (dragCoefficient(),
 // extract("dragCoefficient")). Global vector (3): the total drag force on the group.
+//
+// Coupled runs (denseDemFoam): atomGasField() switches the fix to per-atom gas values (u_g, grad p, eps_g,
+// <d>) that the coupling fills for the local atoms before each sub-cycle. They are atom properties: they
+// move with their atom when LIGGGHTS sorts the atoms or migrates them to another rank inside the
+// sub-cycle (copy_arrays, pack_exchange / unpack_exchange), so a parallel run needs no re-send.
 #include "denseBed/cfdDem/GasFieldProvider.h"
 #include "denseBed/closures/drag/DragLaws.h"
 #include "fix.h"
@@ -39,7 +44,21 @@ public:
 
     void grow_arrays(int nmax) override;
     void copy_arrays(int i, int j, int delflag) override;
+    int pack_exchange(int i, double* buf) override;
+    int unpack_exchange(int nlocal, double* buf) override;
     double memory_usage() override;
+
+    // The per-atom gas values of the local atoms, to be filled now ([nlocal][3] packed vectors, [nlocal]
+    // scalars); serves them to the drag from the next run on (with gasDensity/gasViscosity of the
+    // keywords), and the local Sauter mean only if `sauter`. The pointers are valid until the next run.
+    // An atom created or deleted before the next fill is an error of the next force evaluation.
+    struct AtomGas {
+        double* velocity;
+        double* pressureGradient;
+        double* voidFraction;
+        double* sauterDiameter;
+    };
+    AtomGas atomGasField(bool sauter);
 
     // The coupling layer's gas fields (not owned; it must outlive the fix or be reset). nullptr goes
     // back to the uniform field of the keywords.
@@ -58,6 +77,17 @@ public:
 private:
     void applyDrag(double dt);
 
+    class AtomGasProvider final : public denseBed::cfdDem::GasFieldProvider {
+    public:
+        explicit AtomGasProvider(FixDragDense& fix) : fix_(fix) {}
+        denseBed::cfdDem::GasFieldView fields(const denseBed::cfdDem::ParticleView& particles) override;
+        std::string describe() const override { return "coupled (per-atom values of the CFD mesh)"; }
+    private:
+        FixDragDense& fix_;
+        double gasDensity_ = 0.0, gasViscosity_ = 0.0;
+    };
+    friend class AtomGasProvider;
+
     denseBed::closures::drag::DragLawEntry law_{};
     Integration integration_ = Integration::exponential;
     denseBed::cfdDem::UniformGasField uniform_;
@@ -65,7 +95,14 @@ private:
 
     double** dragForce_ = nullptr;      // [nmax][3]
     double* dragCoefficient_ = nullptr;  // [nmax]
+    double** gasVelocity_ = nullptr;     // [nmax][3] per-atom gas values (coupled runs)
+    double** gasPressureGradient_ = nullptr;
+    double* gasVoidFraction_ = nullptr;  // NaN: not filled
+    double* gasSauter_ = nullptr;
     int capacity_ = 0;
+    AtomGasProvider atomGas_{*this};
+    bool atomSauter_ = false;
+    double filledAtoms_ = -1.0;  // atom->natoms at the last fill
 
     double localTotal_[3] = {0.0, 0.0, 0.0};
     double globalTotal_[3] = {0.0, 0.0, 0.0};

@@ -11,7 +11,13 @@
 namespace denseBed::cfdDem {
 
 ParticleCellMap::ParticleCellMap(const MeshView& mesh, const CellLocator& locator, const VoidFractionKernel& kernel)
-    : mesh_(mesh), locator_(locator), kernel_(kernel) {}
+    : mesh_(mesh), locator_(locator), kernel_(kernel), nTarget_(mesh.nCells) {}
+
+void ParticleCellMap::setCellRemap(const int* remap, int nTargetCells) {
+    remap_ = remap;
+    nTarget_ = remap ? nTargetCells : mesh_.nCells;
+    count_ = 0;  // the next update() locates afresh
+}
 
 void ParticleCellMap::update(const ParticleArrays& p) {
     if (p.count > centreCell_.size()) centreCell_.resize(p.count, -1);
@@ -40,11 +46,21 @@ void ParticleCellMap::update(const ParticleArrays& p) {
             cells_.resize(grow);
             weights_.resize(grow);
         }
-        for (int i = 0; i < scratch_.count; ++i) {
-            cells_[used + i] = scratch_.cell[i];
-            weights_[used + i] = scratch_.weight[i];
+        if (remap_) {
+            for (int i = 0; i < scratch_.count; ++i) {
+                const int own = remap_[scratch_.cell[i]];
+                if (own < 0) continue;
+                cells_[used] = own;
+                weights_[used] = scratch_.weight[i];
+                ++used;
+            }
+        } else {
+            for (int i = 0; i < scratch_.count; ++i) {
+                cells_[used + i] = scratch_.cell[i];
+                weights_[used + i] = scratch_.weight[i];
+            }
+            used += scratch_.count;
         }
-        used += scratch_.count;
         offset_[a + 1] = used;
     }
 }
@@ -57,7 +73,7 @@ void ParticleCellMap::scatter(const double* value, std::size_t stride, double* c
 }
 
 void ParticleCellMap::solidVolume(const ParticleArrays& p, double* cellVolume) const {
-    std::fill(cellVolume, cellVolume + mesh_.nCells, 0.0);
+    std::fill(cellVolume, cellVolume + nTarget_, 0.0);
     for (std::size_t a = 0; a < count_; ++a) {
         const double v = closures::sphereVolume(2.0 * p.radius[a]);
         for (std::size_t i = offset_[a]; i < offset_[a + 1]; ++i) cellVolume[cells_[i]] += weights_[i] * v;

@@ -30,6 +30,7 @@ public:
         out.clear();
         out.add(centreCell, 1.0);
     }
+    double reach(double) const override { return 0.0; }
 };
 
 // 26 satellite points: three equal-volume shells (outer radii R (k/3)^(1/3)), each represented at its
@@ -76,6 +77,7 @@ public:
                 }
     }
     const char* name() const override { return "divided"; }
+    double reach(double r) const override { return r; }  // satellite points at <= 0.94 r
     void weights(const double x[3], double r, int centreCell, const MeshView&, const CellLocator& locator,
                  KernelWeights& out) const override {
         out.clear();
@@ -98,6 +100,7 @@ class DiffusedKernel : public VoidFractionKernel {
 public:
     explicit DiffusedKernel(double bandwidth) : bandwidth_(bandwidth) {}
     const char* name() const override { return "diffused"; }
+    double reach(double r) const override { return 3.0 * bandwidth_ * 2.0 * r; }  // cell centres within 3 sigma
     void weights(const double x[3], double r, int centreCell, const MeshView& mesh, const CellLocator&,
                  KernelWeights& out) const override {
         const double sigma = bandwidth_ * 2.0 * r;

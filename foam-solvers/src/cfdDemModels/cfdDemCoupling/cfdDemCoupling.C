@@ -43,7 +43,11 @@ Foam::foamMeshView::foamMeshView(const fvMesh& mesh)
     }
     // A uniform Cartesian grid? Then cell centres sit on a lattice of the bounding box.
     const boundBox& bb = mesh.bounds();
-    if (n > 0)
+    if (Pstream::parRun())
+    {
+        detectGlobalLattice();
+    }
+    else if (n > 0)
     {
         scalar minV = gMin(mesh.V()), maxV = gMax(mesh.V());
         // blockMesh writes points with writePrecision digits: volumes agree to ~1e-8, not round-off.
@@ -87,14 +91,72 @@ Foam::foamMeshView::foamMeshView(const fvMesh& mesh)
         }
         cartesian_ = ok;
     }
-    Info<< "Particle cell search: "
-        << (cartesian_ ? "uniform Cartesian grid (O(1))" : "walking mesh search") << endl;
+    if (Pstream::parRun())
+    {
+        Info<< "Particle cell search: "
+            << (globalLattice_ ? "uniform Cartesian grid over all processors (O(1))" : "none (not a uniform grid)")
+            << endl;
+    }
+    else
+    {
+        Info<< "Particle cell search: "
+            << (cartesian_ ? "uniform Cartesian grid (O(1))" : "walking mesh search") << endl;
+    }
 
     view_.nCells = n;
     view_.cellCentres = centres_.data();
     view_.cellVolumes = volumes_.data();
     view_.neighbourOffsets = offsets_.data();
     view_.neighbours = neighbours_.data();
+}
+
+
+void Foam::foamMeshView::detectGlobalLattice()
+{
+    // The same lattice on every processor: the global bounding box (polyMesh::bounds() is reduced), the
+    // cell size from the points of each processor's first cell (the smallest over processors), n =
+    // span/size rounded and h = span/n, the numbers the serial search computes for the undecomposed mesh.
+    const boundBox& bb = mesh_.bounds();
+    const label n = mesh_.nCells();
+    const scalar minV = gMin(mesh_.V()), maxV = gMax(mesh_.V());
+    bool ok = (maxV - minV) <= 1e-6*maxV;
+    vector size(GREAT, GREAT, GREAT);
+    if (n > 0)
+    {
+        boundBox cellBox(mesh_.points(), mesh_.cellPoints()[0], false);
+        size = cellBox.span();
+    }
+    reduce(size, minOp<vector>());
+    label total = 1;
+    for (direction d = 0; d < 3 && ok; ++d)
+    {
+        ok = size[d] > 0 && size[d] < GREAT;
+        if (!ok) break;
+        lattice_.n[d] = static_cast<int>(std::round(bb.span()[d]/size[d]));
+        ok = lattice_.n[d] >= 1;
+        if (!ok) break;
+        lattice_.h[d] = bb.span()[d]/lattice_.n[d];
+        lattice_.lo[d] = bb.min()[d];
+        ok = mag(lattice_.n[d]*lattice_.h[d] - bb.span()[d]) < 1e-9*bb.mag()
+          && mag(size[d] - lattice_.h[d]) < 1e-6*lattice_.h[d];
+        total *= lattice_.n[d];
+    }
+    ok = ok && returnReduce(n, sumOp<label>()) == total;
+    std::vector<int> ijk(3*n);
+    for (label celli = 0; celli < n && ok; ++celli)
+    {
+        for (direction d = 0; d < 3 && ok; ++d)
+        {
+            const scalar f = (mesh_.C()[celli][d] - lattice_.lo[d])/lattice_.h[d] - 0.5;
+            ijk[3*celli + d] = static_cast<int>(std::round(f));
+            ok = mag(f - ijk[3*celli + d]) < 1e-6 && ijk[3*celli + d] >= 0 && ijk[3*celli + d] < lattice_.n[d];
+        }
+    }
+    if (ok)
+    {
+        ownIjk_ = ijk;
+    }
+    globalLattice_ = returnReduce(ok, andOp<bool>());
 }
 
 
@@ -183,7 +245,10 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
             << "voidFractionKernel: " << e.what() << exit(FatalIOError);
     }
 
-    const fileName script(runTime.path()/dict_.get<fileName>("liggghtsScript"));
+    // The case's own directory also in a parallel run (not processorN/): one LIGGGHTS script, log and
+    // restart file per case, read and written by LIGGGHTS' rank 0.
+    const fileName casePath(runTime.globalPath());
+    const fileName script(casePath/dict_.get<fileName>("liggghtsScript"));
     script_ = script;
     denseBed::liggghts::DragSettings drag;
     drag.law = dict_.getOrDefault<word>("dragModel", "ErgunWenYu");
@@ -201,7 +266,7 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
     try
     {
         // Resuming from a written time: the DEM state written there with it.
-        const fileName restart(runTime.timePath()/"liggghts.restart");
+        const fileName restart(casePath/runTime.timeName()/"liggghts.restart");
         const bool resume = isFile(restart);
         if (runTime.value() > 0 && !resume)
         {
@@ -212,7 +277,7 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
         }
         dem_ = std::make_unique<denseBed::liggghts::DemBridge>
         (
-            MPI_COMM_WORLD, script, (runTime.path()/"log.liggghts"), false,
+            MPI_COMM_WORLD, script, (casePath/"log.liggghts"), false,
             resume ? std::string(restart) : std::string("none")
         );
         if (resume)
@@ -239,15 +304,49 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
             << e.what() << nl << "    (deltaT: system/controlDict; the DEM timestep: " << script
             << ")" << exit(FatalIOError);
     }
-    map_ = std::make_unique<denseBed::cfdDem::ParticleCellMap>(meshView_.view(), meshView_, *kernel_);
     cellSum_.resize(4*mesh.nCells());
+    distributed_ = Pstream::parRun();
+    if (distributed_)
+    {
+        if (!meshView_.globalLattice())
+        {
+            FatalErrorInFunction
+                << "denseDemFoam -parallel needs a uniform Cartesian gas mesh (equal cubes or boxes on one "
+                << "lattice, e.g. one blockMesh block without grading): its lattice makes every processor "
+                << "put a particle's sub-volumes in the same cells. The mesh of " << runTime.globalPath()
+                << " is not one. Remedy: such a mesh, or a serial run" << exit(FatalError);
+        }
+        try
+        {
+            distributed_map_ = std::make_unique<denseBed::cfdDem::DistributedParticleMap>
+            (
+                MPI_COMM_WORLD, meshView_.lattice(), meshView_.ownIjk().data(), mesh.nCells(), *kernel_
+            );
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction << e.what() << exit(FatalError);
+        }
+    }
+    else
+    {
+        map_ = std::make_unique<denseBed::cfdDem::ParticleCellMap>(meshView_.view(), meshView_, *kernel_);
+    }
 
     Info<< "CFD-DEM coupling: LIGGGHTS script " << script
-        << " (LIGGGHTS log: " << (runTime.path()/"log.liggghts") << ")" << nl
+        << " (LIGGGHTS log: " << (casePath/"log.liggghts") << ")" << nl
         << "    drag " << drag.law << ", void-fraction kernel " << kernel_->name()
         << ", " << clock_->demStepsPerFlowStep() << " DEM steps of "
         << dem_->timestep() << " s per flow step, " << dem_->globalCount()
-        << " particles" << nl << endl;
+        << " particles" << nl;
+    if (distributed_)
+    {
+        const denseBed::cfdDem::Lattice& l = meshView_.lattice();
+        Info<< "    parallel: " << Pstream::nProcs() << " processors; gas lattice " << l.n[0] << " x " << l.n[1]
+            << " x " << l.n[2] << " cells; particles go rank to rank (no global gather); the solids limiter "
+            << "redistributes inside each processor's cells" << nl;
+    }
+    Info<< endl;
 }
 
 
@@ -260,16 +359,48 @@ void Foam::cfdDemCoupling::write(const Time& runTime)
     {
         return;
     }
-    mkDir(runTime.timePath());
+    // In the case's time directory also in a parallel run (written by LIGGGHTS' rank 0, read by all at a
+    // restart): <case>/<time>/liggghts.restart next to the processor*/<time> fields, and next to the
+    // fields again after reconstructPar.
+    const fileName dir(runTime.globalPath()/runTime.timeName());
+    if (Pstream::master())
+    {
+        mkDir(dir);
+    }
     try
     {
         // Each written to a temporary name and renamed when complete (DemBridge).
-        dem_->writeRestart(runTime.timePath()/"liggghts.restart");
-        dem_->writeParticles(runTime.timePath()/"particles.dump");
+        dem_->writeRestart(dir/"liggghts.restart");
+        dem_->writeParticles(dir/"particles.dump");
     }
     catch (const std::exception& e)
     {
         FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+    // purgeWrite N: OpenFOAM keeps the last N time directories; in a parallel run it removes only
+    // processor*/<time>, so the DEM files of <case>/<time> go here (serial: <case>/<time> is the time
+    // directory OpenFOAM removes).
+    const label purge = runTime.controlDict().getOrDefault<label>("purgeWrite", 0);
+    if (Pstream::parRun() && purge > 0)
+    {
+        if (writtenDirs_.empty() || writtenDirs_.back() != dir)
+        {
+            writtenDirs_.push_back(dir);
+        }
+        while (label(writtenDirs_.size()) > purge)
+        {
+            const fileName old(writtenDirs_.front());
+            writtenDirs_.erase(writtenDirs_.begin());
+            if (Pstream::master())
+            {
+                rm(old/"liggghts.restart");
+                rm(old/"particles.dump");
+                if (readDir(old, fileName::FILE).empty() && readDir(old, fileName::DIRECTORY).empty())
+                {
+                    rmDir(old);
+                }
+            }
+        }
     }
 }
 
@@ -277,6 +408,42 @@ void Foam::cfdDemCoupling::write(const Time& runTime)
 void Foam::cfdDemCoupling::updateMap()
 {
     const double t0 = seconds();
+    if (distributed_)
+    {
+        // DEM rank -> gas ranks: centre, radius, K and velocity of each particle, to the processors whose
+        // cells its kernel can reach (DistributedParticleMap).
+        const std::size_t n = dem_->localCount();
+        const double* x = dem_->positions();
+        const double* r = dem_->radii();
+        const double* K = dem_->dragCoefficients();
+        const double* v = dem_->velocities();
+        sendRows_.resize(8*n);
+        for (std::size_t a = 0; a < n; ++a)
+        {
+            double* row = sendRows_.data() + 8*a;
+            row[0] = x[3*a];
+            row[1] = x[3*a + 1];
+            row[2] = x[3*a + 2];
+            row[3] = r[a];
+            row[4] = K[a];
+            row[5] = v[3*a];
+            row[6] = v[3*a + 1];
+            row[7] = v[3*a + 2];
+        }
+        try
+        {
+            distributed_map_->update(n, sendRows_.data(), 8, dem_->tags());
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << e.what() << nl << "    (processor " << Pstream::myProcNo() << "; the particles come from "
+                << "the LIGGGHTS script " << script_ << " or its restart file; the gas mesh spans "
+                << mesh_.bounds() << ")" << exit(FatalError);
+        }
+        mapSeconds_ += seconds() - t0;
+        return;
+    }
     try
     {
         map_->update({dem_->localCount(), dem_->positions(), dem_->radii()});
@@ -301,23 +468,44 @@ void Foam::cfdDemCoupling::mapParticles
 {
     updateMap();
     const double t0 = seconds();
-    const std::size_t n = dem_->localCount();
+    // The particles mapped here: this rank's DEM particles (serial), or those it received (parallel).
+    const std::size_t n = distributed_ ? distributed_map_->receivedCount() : dem_->localCount();
     const label nCells = mesh_.nCells();
-    const denseBed::cfdDem::ParticleArrays particles{n, dem_->positions(), dem_->radii()};
+    const denseBed::cfdDem::ParticleArrays particles =
+        distributed_ ? distributed_map_->receivedParticles()
+                     : denseBed::cfdDem::ParticleArrays{n, dem_->positions(), dem_->radii()};
+    const double* received = distributed_ ? distributed_map_->receivedRows() : nullptr;
+    const denseBed::cfdDem::ParticleCellMap& map = mapped();
 
     // Solid volume -> void fraction, with overfull cells emptied into their neighbours.
-    map_->solidVolume(particles, cellSum_.data());
-    scalar mapped = 0;
+    map.solidVolume(particles, cellSum_.data());
+    scalar mappedVolume = 0;
     for (label celli = 0; celli < nCells; ++celli)
     {
-        mapped += cellSum_[celli];
+        mappedVolume += cellSum_[celli];
     }
     const scalar inParticles = particleVolume();
-    volumeError_ = inParticles > 0 ? mag(returnReduce(mapped, sumOp<scalar>())/inParticles - 1) : 0;
-    limiter_ = denseBed::cfdDem::limitSolidsFraction
-    (
-        meshView_.view(), 1.0 - minVoidFraction_, cellSum_.data()
-    );
+    volumeError_ = inParticles > 0 ? mag(returnReduce(mappedVolume, sumOp<scalar>())/inParticles - 1) : 0;
+    // Parallel: inside this processor's cells only (meshView_ has no processor-face neighbours), which
+    // conserves each processor's solids; its errors say so.
+    try
+    {
+        limiter_ = denseBed::cfdDem::limitSolidsFraction
+        (
+            meshView_.view(), 1.0 - minVoidFraction_, cellSum_.data()
+        );
+    }
+    catch (const std::exception& e)
+    {
+        if (!distributed_)
+        {
+            throw;
+        }
+        FatalErrorInFunction
+            << e.what() << nl << "    (processor " << Pstream::myProcNo() << ": in a parallel run the limiter "
+            << "redistributes inside each processor's part of the mesh only; \"the mesh\" is that part. "
+            << "Remedy also: another decomposition in system/decomposeParDict)" << exit(FatalError);
+    }
     forAll(alpha, celli)
     {
         alpha[celli] = 1.0 - cellSum_[celli]/mesh_.V()[celli];
@@ -325,21 +513,21 @@ void Foam::cfdDemCoupling::mapParticles
     alpha.correctBoundaryConditions();
 
     // Drag: Ksl = sum w K / V and Us = sum w K v / sum w K.
-    const double* K = dem_->dragCoefficients();
-    const double* v = dem_->velocities();
     perParticle_.resize(4*n);
     for (std::size_t a = 0; a < n; ++a)
     {
-        perParticle_[4*a] = K[a];
+        const double K = distributed_ ? received[8*a + 4] : dem_->dragCoefficients()[a];
+        const double* v = distributed_ ? received + 8*a + 5 : dem_->velocities() + 3*a;
+        perParticle_[4*a] = K;
         for (int d = 0; d < 3; ++d)
         {
-            perParticle_[4*a + 1 + d] = K[a]*v[3*a + d];
+            perParticle_[4*a + 1 + d] = K*v[d];
         }
     }
     for (int comp = 0; comp < 4; ++comp)
     {
         std::fill(cellSum_.begin(), cellSum_.begin() + nCells, 0.0);
-        map_->scatter(perParticle_.data() + comp, 4, cellSum_.data());
+        map.scatter(perParticle_.data() + comp, 4, cellSum_.data());
         forAll(Ksl, celli)
         {
             if (comp == 0)
@@ -368,66 +556,112 @@ void Foam::cfdDemCoupling::setGasAtParticles
 {
     // The weights of the last mapParticles() are still those of the current particles (nothing moved
     // since); only a changed particle count (insertion, deletion) needs a new map.
-    if (map_->count() != dem_->localCount())
+    if ((distributed_ ? distributed_map_->exchange().localCount() : map_->count()) != dem_->localCount())
     {
         updateMap();
     }
     const double t0 = seconds();
     const std::size_t n = dem_->localCount();
-    auto& gas = dem_->gasField();
-    gas.resize(n);
+    // Mapped particles: the local ones (serial) or the received ones (parallel).
+    const std::size_t m = distributed_ ? distributed_map_->receivedCount() : n;
+    const denseBed::cfdDem::ParticleArrays particles =
+        distributed_ ? distributed_map_->receivedParticles()
+                     : denseBed::cfdDem::ParticleArrays{n, dem_->positions(), dem_->radii()};
+    const double* r = particles.radius;
+    const denseBed::cfdDem::ParticleCellMap& map = mapped();
     const double* Uc = reinterpret_cast<const double*>(U.primitiveField().cdata());
     const double* gradPc = reinterpret_cast<const double*>(gradP.primitiveField().cdata());
     const double* alphac = alpha.primitiveField().cdata();
-    for (int d = 0; d < 3; ++d)
-    {
-        map_->gather(Uc, 3, d, gas.velocity() + d, 3);
-        map_->gather(gradPc, 3, d, gas.pressureGradient() + d, 3);
-    }
-    map_->gather(alphac, 1, 0, gas.voidFraction(), 1);
-    for (std::size_t a = 0; a < n; ++a)
-    {
-        gas.gasDensity()[a] = gasDensity_;
-        gas.gasViscosity()[a] = gasViscosity_;
-    }
 
     // Local Sauter mean <d> = sum V_p / sum (V_p/d_p) over the particles of each cell (thesis Eq. 5.4;
     // the map's kernel weights), for the polydisperse drag laws (y_i = d_i/<d>). Skipped when every
     // particle has the same diameter: then <d> = d and the drag fix uses its own diameter.
-    const double* r = dem_->radii();
+    const double* rDem = dem_->radii();
     scalar rMin = GREAT, rMax = 0;
     for (std::size_t a = 0; a < n; ++a)
     {
-        rMin = min(rMin, r[a]);
-        rMax = max(rMax, r[a]);
+        rMin = min(rMin, rDem[a]);
+        rMax = max(rMax, rDem[a]);
     }
     reduce(rMin, minOp<scalar>());
     reduce(rMax, maxOp<scalar>());
     const bool polydisperse = rMax > rMin*(1 + 1e-12);
-    gas.enableSauterDiameter(polydisperse);
+    const double* sauter = nullptr;
     if (polydisperse)
     {
         const label nCells = mesh_.nCells();
-        const denseBed::cfdDem::ParticleArrays particles{n, dem_->positions(), r};
-        perParticle_.resize(std::max(perParticle_.size(), 4*n));
-        for (std::size_t a = 0; a < n; ++a)
+        perParticle_.resize(std::max(perParticle_.size(), 4*m));
+        for (std::size_t a = 0; a < m; ++a)
         {
             perParticle_[a] = denseBed::closures::sphereVolume(2*r[a])/(2*r[a]);
         }
         double* volume = cellSum_.data();
         double* surface = cellSum_.data() + nCells;
-        double* sauter = cellSum_.data() + 2*nCells;
-        map_->solidVolume(particles, volume);
+        double* cellSauter = cellSum_.data() + 2*nCells;
+        map.solidVolume(particles, volume);
         std::fill(surface, surface + nCells, 0.0);
-        map_->scatter(perParticle_.data(), 1, surface);
+        map.scatter(perParticle_.data(), 1, surface);
         for (label celli = 0; celli < nCells; ++celli)
         {
-            sauter[celli] = surface[celli] > 0 ? volume[celli]/surface[celli] : 0.0;  // 0: own diameter
+            cellSauter[celli] = surface[celli] > 0 ? volume[celli]/surface[celli] : 0.0;  // 0: own diameter
         }
-        map_->gather(sauter, 1, 0, gas.sauterDiameter(), 1);
+        sauter = cellSauter;
     }
-    // The DEM may reorder its particles during the sub-cycle (sorting, exchange): values go by id.
-    gas.setTags(dem_->tags());
+
+    const auto gas = dem_->gasAtParticles(polydisperse);
+    if (!distributed_)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            map.gather(Uc, 3, d, gas.velocity + d, 3);
+            map.gather(gradPc, 3, d, gas.pressureGradient + d, 3);
+        }
+        map.gather(alphac, 1, 0, gas.voidFraction, 1);
+        if (polydisperse)
+        {
+            map.gather(sauter, 1, 0, gas.sauterDiameter, 1);
+        }
+    }
+    else
+    {
+        // Each gas rank: the partial sums over its own cells for the particles it received; back to the
+        // particles' DEM ranks, which add them (ParticleExchange::reverseSum).
+        const int width = polydisperse ? 8 : 7;
+        replyRows_.resize(width*m);
+        for (int d = 0; d < 3; ++d)
+        {
+            map.gather(Uc, 3, d, replyRows_.data() + d, width);
+            map.gather(gradPc, 3, d, replyRows_.data() + 3 + d, width);
+        }
+        map.gather(alphac, 1, 0, replyRows_.data() + 6, width);
+        if (polydisperse)
+        {
+            map.gather(sauter, 1, 0, replyRows_.data() + 7, width);
+        }
+        gasRows_.resize(width*n);
+        try
+        {
+            distributed_map_->exchange().reverseSum(replyRows_.data(), width, gasRows_.data());
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction << e.what() << exit(FatalError);
+        }
+        for (std::size_t a = 0; a < n; ++a)
+        {
+            const double* row = gasRows_.data() + width*a;
+            for (int d = 0; d < 3; ++d)
+            {
+                gas.velocity[3*a + d] = row[d];
+                gas.pressureGradient[3*a + d] = row[3 + d];
+            }
+            gas.voidFraction[a] = row[6];
+            if (polydisperse)
+            {
+                gas.sauterDiameter[a] = row[7];
+            }
+        }
+    }
     mapSeconds_ += seconds() - t0;
 }
 
@@ -462,13 +696,27 @@ Foam::scalar Foam::cfdDemCoupling::particleVolume() const
 void Foam::cfdDemCoupling::report(const volScalarField& alpha, scalar gasSeconds)
 {
     gasSeconds_ += gasSeconds;
-    const scalar total = demSeconds_ + mapSeconds_ + gasSeconds_;
+    // Global: the limiter's cells summed over the processors, the time shares of the slowest processor.
+    const label overfull = returnReduce(label(limiter_.overfullCells), sumOp<label>());
+    const scalar dem = returnReduce(demSeconds_, maxOp<scalar>());
+    const scalar map = returnReduce(mapSeconds_, maxOp<scalar>());
+    const scalar gas = returnReduce(gasSeconds_, maxOp<scalar>());
+    const scalar total = dem + map + gas;
     Info<< "DEM: " << clock_->demStepsPerFlowStep() << " steps, "
         << dem_->globalCount() << " particles; void fraction "
         << gMin(alpha.primitiveField()) << " .. " << gMax(alpha.primitiveField())
-        << ", limiter " << limiter_.overfullCells << " cells, mapped/particle volume - 1 = "
+        << ", limiter " << overfull << " cells, mapped/particle volume - 1 = "
         << volumeError_ << "; time DEM "
-        << 100*demSeconds_/max(total, SMALL) << "%, mapping "
-        << 100*mapSeconds_/max(total, SMALL) << "%, gas "
-        << 100*gasSeconds_/max(total, SMALL) << "%" << endl;
+        << 100*dem/max(total, SMALL) << "%, mapping "
+        << 100*map/max(total, SMALL) << "%, gas "
+        << 100*gas/max(total, SMALL) << "%" << endl;
+    if (distributed_)
+    {
+        // Where the particles are: the DEM ranks' shares (they change as particles migrate) and the
+        // copies sent to the gas ranks (more than the particles: some straddle a processor boundary).
+        const label local = label(dem_->localCount());
+        Info<< "    parallel: particles per DEM rank " << returnReduce(local, minOp<label>()) << " .. "
+            << returnReduce(local, maxOp<label>()) << ", copies sent to gas ranks "
+            << returnReduce(label(distributed_map_->exchange().sentCount()), sumOp<label>()) << endl;
+    }
 }

@@ -18,6 +18,17 @@ Description
     truth: denseBed::cfdDem::CouplingClock; an error names both values if the
     ratio is not an integer).
 
+    Parallel runs (-parallel, docs/parallel.md): LIGGGHTS keeps its own spatial
+    decomposition and OpenFOAM its decomposePar one. Each DEM rank sends each
+    of its particles only to the gas ranks whose box of cells, inflated by
+    the kernel's reach, touches it (denseBed::cfdDem::ParticleExchange); each
+    gas rank keeps the kernel shares of its own cells, so every sub-volume is
+    counted once; the cells -> particles sums go back the same way and are
+    added on the particle's DEM rank. The gas mesh must then be a uniform
+    Cartesian grid (its lattice makes every rank locate a point in the same
+    cell). The overfull-cell limiter redistributes inside each processor's
+    part of the mesh (never across a processor face).
+
 \*---------------------------------------------------------------------------*/
 #ifndef cfdDemCoupling_H
 #define cfdDemCoupling_H
@@ -26,6 +37,7 @@ Description
 #include <vector>
 
 #include "denseBed/cfdDem/CouplingClock.h"
+#include "denseBed/cfdDem/DistributedParticleMap.h"
 #include "denseBed/cfdDem/ParticleCellMap.h"
 
 #include "fvCFD.H"
@@ -51,10 +63,23 @@ class foamMeshView : public denseBed::cfdDem::CellLocator
     std::vector<int> offsets_, neighbours_;
     denseBed::cfdDem::MeshView view_;
 
+    // Parallel runs: the global lattice and the global ijk of each own cell.
+    bool globalLattice_ = false;
+    denseBed::cfdDem::Lattice lattice_;
+    std::vector<int> ownIjk_;
+
+    void detectGlobalLattice();
+
 public:
     explicit foamMeshView(const fvMesh& mesh);
     const denseBed::cfdDem::MeshView& view() const { return view_; }
     int findCell(const double point[3], int hint) const override;
+
+    //- Parallel: whether the decomposed mesh is a uniform Cartesian grid, its lattice (the same on every
+    //  processor), and the global ijk of each of this processor's cells ([nCells][3]).
+    bool globalLattice() const { return globalLattice_; }
+    const denseBed::cfdDem::Lattice& lattice() const { return lattice_; }
+    const std::vector<int>& ownIjk() const { return ownIjk_; }
 };
 
 
@@ -72,6 +97,19 @@ class cfdDemCoupling
     std::unique_ptr<denseBed::cfdDem::CouplingClock> clock_;
     std::unique_ptr<denseBed::cfdDem::ParticleCellMap> map_;
     std::vector<double> cellSum_, perParticle_;
+
+    // Parallel runs (distributed_): the rank-to-rank map (particles routed to the processors their
+    // kernel reaches); map_ is then unused and mapped() is the distributed map's.
+    bool distributed_ = false;
+    std::unique_ptr<denseBed::cfdDem::DistributedParticleMap> distributed_map_;
+    std::vector<double> sendRows_, replyRows_, gasRows_;
+    // Parallel runs with purgeWrite: the case's time directories written here (OpenFOAM purges only
+    // processor*/<time>; these are purged alike).
+    std::vector<fileName> writtenDirs_;
+    const denseBed::cfdDem::ParticleCellMap& mapped() const
+    {
+        return distributed_ ? distributed_map_->map() : *map_;
+    }
 
     // Statistics of the last flow step, for the log.
     denseBed::cfdDem::LimiterReport limiter_;
@@ -102,8 +140,11 @@ public:
     //  the time directory, so that a run restarted from it continues the same DEM state.
     void write(const Time& runTime);
 
-    //- Total volume of the particles [m3] (for the conservation check).
+    //- Total volume of the particles [m3] (for the conservation check; all ranks).
     scalar particleVolume() const;
+
+    //- |mapped solid volume / particle volume - 1| of the last mapParticles (all ranks).
+    scalar volumeError() const { return volumeError_; }
 
     //- One log line: DEM steps, particles, limiter events and the time split of the run so far
     //  (gasSeconds: the gas solve of this flow step, added to the sum).

@@ -26,6 +26,12 @@ class ParticleCellMap {
 public:
     ParticleCellMap(const MeshView& mesh, const CellLocator& locator, const VoidFractionKernel& kernel);
 
+    // Parallel runs: the kernel works on `mesh` (a block of the global lattice around this rank's cells)
+    // and only the shares of this rank's own cells are kept, renumbered: remap[b] = own cell of block cell
+    // b, or -1 (another rank's cell; that rank keeps the share). Target arrays of scatter/solidVolume and
+    // the cell fields of gather then have nTargetCells entries. nullptr: no renumbering (serial).
+    void setCellRemap(const int* remap, int nTargetCells);
+
     // Locates every particle (hint: its cell last time) and computes its weights. A particle whose centre
     // is in no cell is an error (CouplingError naming the particle index and position).
     void update(const ParticleArrays& particles);
@@ -48,6 +54,8 @@ private:
     const MeshView& mesh_;
     const CellLocator& locator_;
     const VoidFractionKernel& kernel_;
+    const int* remap_ = nullptr;
+    int nTarget_;
     std::size_t count_ = 0;
     std::vector<int> centreCell_;
     std::vector<std::size_t> offset_;  // CSR over particles

@@ -33,6 +33,9 @@ public:
     // Weights of a particle of radius r at x whose centre is in `centreCell` (>= 0).
     virtual void weights(const double x[3], double r, int centreCell, const MeshView& mesh,
                          const CellLocator& locator, KernelWeights& out) const = 0;
+    // How far from the centre of a particle of radius r the cells it puts weight in can lie: the cells
+    // with weight are within this distance of the centre, except the centre cell (parallel routing).
+    virtual double reach(double r) const = 0;
 };
 
 // Kernel by name ("centre", "divided", "diffused"); `bandwidth` is sigma/d for "diffused".
