@@ -16,8 +16,9 @@ set_tests_properties(tutorial.ch4-bubble-dem.smoke PROPERTIES LABELS "tutorial;f
 add_test(NAME tutorial.ch4-bubble-tfm.smoke COMMAND ${_tut}/ch4-bubble-tfm/Allrun --smoke)
 set_tests_properties(tutorial.ch4-bubble-tfm.smoke PROPERTIES LABELS "tutorial;foam" TIMEOUT 600 RUN_SERIAL TRUE
                      PASS_REGULAR_EXPRESSION "smoke\\): PASS" FAIL_REGULAR_EXPRESSION "FAIL")
-# ch2-equipartition and ch3-dia-verification print PASS or FAIL for their smoke pipelines (< 60 s each).
-foreach(_t ch2-equipartition ch3-dia-verification)
+# ch2-equipartition, ch3-dia-verification and ch5-segregation-dem print PASS or FAIL for their smoke
+# pipelines (< 60 s each).
+foreach(_t ch2-equipartition ch3-dia-verification ch5-segregation-dem)
   add_test(NAME tutorial.${_t}.smoke COMMAND ${_tut}/${_t}/Allrun --smoke)
   set_tests_properties(tutorial.${_t}.smoke PROPERTIES LABELS "tutorial;foam" TIMEOUT 600 RUN_SERIAL TRUE
                        PASS_REGULAR_EXPRESSION "smoke\\): PASS" FAIL_REGULAR_EXPRESSION "FAIL")
