@@ -23,7 +23,7 @@ endif()
 # of each field's largest value (measured up to 2.6e-10; before the fixes 1e-4 to 1e-2).
 set(_steps_denseTfmFoam 500)
 set(_steps_denseMfmFoam 1000)
-# denseTfmFoam 3e-6 since the MULES step is bounded about the mixture flux (session 4): measured up to 1.1e-6
+# denseTfmFoam 3e-6 since the MULES step is bounded about the mixture flux (13 December 2026): measured up to 1.1e-6
 # (diagonal cut), and a serial run with the p tolerance at 1e-12 already differs from the default by 2.6e-7,
 # so this jet case amplifies solver-tolerance differences to that level within 500 steps (docs/parallel.md).
 set(_tol_denseTfmFoam 3e-6)
