@@ -2,10 +2,11 @@
 """Soak test (issue #10 item 5): one solver run of N flow steps on a tutorial bed, with its resident
 memory sampled from /proc every 0.2 s and its per-step time read from the log. Not part of CI.
 
-  soak.py <solver> <case dir> <steps> <dt> <out.csv>
+  soak.py <solver> <case dir> <steps> <dt> <out.csv> [start time]
 
 The case must be ready to run (mesh, fields); its controlDict is set to a fixed step dt, endTime =
-steps * dt and a single write at the end. Prints RSS after 1000 and after `steps` flow steps, the mean
+start + steps * dt and a single write at the end (with a start time, the run resumes from that time
+directory: startFrom latestTime). Prints RSS after 1000 and after `steps` flow steps, the mean
 per-step time over steps 500-1500 and over the last 1000, and their ratios, with the linear-solver
 iterations per step over the same windows (a flow state that needs more iterations costs more per step
 without anything growing); writes the samples to out.csv.
@@ -17,10 +18,13 @@ import sys
 import time
 
 solver, case, steps, dt, out = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), sys.argv[5]
+# Optional 6th argument: resume from the case's time directory <start> (e.g. a settled bed) instead of 0.
+start = float(sys.argv[6]) if len(sys.argv) > 6 else 0.0
 cd = os.path.join(case, "system", "controlDict")
 text = open(cd).read()
-for key, value in (("adjustTimeStep", "no"), ("deltaT", "%g" % dt), ("endTime", "%.10g" % (steps * dt)),
-                   ("writeControl", "timeStep"), ("writeInterval", str(steps)), ("startFrom", "startTime")):
+for key, value in (("adjustTimeStep", "no"), ("deltaT", "%g" % dt), ("endTime", "%.10g" % (start + steps * dt)),
+                   ("writeControl", "timeStep"), ("writeInterval", str(steps)),
+                   ("startFrom", "latestTime" if start > 0 else "startTime")):
     text, n = re.subn(r"^%s\s+[^;]*;" % key, "%s %s;" % (key, value), text, flags=re.M)
     if n == 0:
         text += "%s %s;\n" % (key, value)
@@ -101,5 +105,9 @@ print("  RSS after 1000 steps %d kB, after %d steps %d kB: change %+.2f%%" % (r1
 print("  CPU per step, steps 500-1500: %.4g s; last 1000: %.4g s; ratio %.3f" % (early, late, late / early))
 i_early, i_late = mean_iters(500, 1500), mean_iters(len(iters) - 1000, len(iters))
 print("  linear-solver iterations per step, steps 500-1500: %.1f; last 1000: %.1f; ratio %.3f" % (i_early, i_late, i_late / max(i_early, 1e-300)))
+# CPU per step in windows of steps/10 steps, to tell a trend (growth) from the fluctuation of the flow state.
+w = max(len(exe) // 10, 1)
+windows = [mean_step(a, a + w) for a in range(0, len(exe) - w, w)]
+print("  CPU per step in windows of %d steps [ms]: %s" % (w, " ".join("%.2f" % (1e3 * x) for x in windows)))
 print("RESULT,%s,%d,%d,%d,%.3f,%.6g,%.6g,%.4f,%.1f,%.1f" % (os.path.basename(solver), steps, r1, rN, 100.0 * (rN - r1) / r1, early, late,
                                                      late / early, i_early, i_late))
