@@ -79,7 +79,7 @@ int main(int argc, char *argv[])
         }
         coupling.report
         (
-            alpha,
+            alpha, U, Ksl, Us,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - gasStart).count()
         );
 

@@ -211,8 +211,9 @@ double DemBridge::timestep() const { return lmp_->update->dt; }
 
 void DemBridge::addDrag(const DragSettings& s) {
     char line[512];
-    std::snprintf(line, sizeof line, "fix denseBedDrag all drag/dense model %s gasDensity %.17g gasViscosity %.17g",
-                  s.law.c_str(), s.gasDensity, s.gasViscosity);
+    std::snprintf(line, sizeof line,
+                  "fix denseBedDrag all drag/dense model %s gasDensity %.17g gasViscosity %.17g exchange %s",
+                  s.law.c_str(), s.gasDensity, s.gasViscosity, s.conservative ? "conservative" : "semiImplicit");
     command(line);
     const int index = lmp_->modify->find_fix("denseBedDrag");
     drag_ = static_cast<LAMMPS_NS::FixDragDense*>(lmp_->modify->fix[index]);
@@ -238,6 +239,23 @@ void DemBridge::evolve(int steps) {
     char line[64];
     std::snprintf(line, sizeof line, "run %d post no", steps);
     command(line);
+}
+
+ExchangeReport DemBridge::exchangeReport() {
+    ExchangeReport r;
+    drag_->dragImpulse(r.impulse);
+    if (drag_->exchange() == LAMMPS_NS::FixDragDense::Exchange::conservative) {
+        const auto s = drag_->exchangeSummary();
+        r.frozen = s.frozen;
+        r.semiImplicit = s.semiImplicit;
+        r.noCoefficients = s.noCoefficients;
+        r.worstRatio = s.worstRatio;
+        r.worstTag = s.worstTag;
+        r.worstK = s.worstK;
+        r.worstMass = s.worstMass;
+        r.flowStep = s.runTime;
+    }
+    return r;
 }
 
 void DemBridge::writeRestart(const std::string& path) { writeComplete(path, "write_restart ", ""); }

@@ -20,6 +20,19 @@ struct DragSettings {
     std::string law = "ErgunWenYu";  // a name of closures::drag::AllDragLaws
     double gasDensity = 1.2;         // [kg/m^3], used where the gas field has none per particle
     double gasViscosity = 1.8e-5;    // [Pa s]
+    // The particles' drag over a sub-cycle: K (u_g - v) frozen at the K and v the coupling mapped to the gas
+    // (fix drag/dense `exchange conservative`), or the semi-implicit update from the current K and v.
+    bool conservative = false;
+};
+
+// The momentum exchange of the last evolve(), all ranks (fix drag/dense dragImpulse, exchangeSummary).
+struct ExchangeReport {
+    double impulse[3] = {0.0, 0.0, 0.0};  // drag impulse the particles received [N s]
+    long frozen = 0, semiImplicit = 0;    // particles with the frozen drag / the semi-implicit one
+    bool noCoefficients = false;          // semi-implicit for want of mapped K (first flow step, insertion)
+    double worstRatio = 0.0;              // largest K dt_flow / m, and its particle:
+    int worstTag = -1;
+    double worstK = 0.0, worstMass = 0.0, flowStep = 0.0;
 };
 
 class DemBridge {
@@ -43,6 +56,9 @@ public:
 
     // Advances the DEM `steps` steps with the gas field frozen.
     void evolve(int steps);
+
+    // The drag impulse and (conservative) the frozen/semi-implicit split of the last evolve(). Collective.
+    ExchangeReport exchangeReport();
 
     // The DEM state for a restart (LIGGGHTS write_restart: particles, contact and wall histories), and a
     // particle snapshot (dump custom: id type x y z vx vy vz radius, sorted by id, 17 digits). Each is

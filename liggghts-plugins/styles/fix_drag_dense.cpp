@@ -57,10 +57,13 @@ FixDragDense::FixDragDense(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
         } else if (key == "integration") {
             integration_ = args.word(key, "exponential|explicit") == "explicit" ? Integration::explicit_
                                                                                : Integration::exponential;
+        } else if (key == "exchange") {
+            exchange_ = args.word(key, "semiImplicit|conservative") == "conservative" ? Exchange::conservative
+                                                                                     : Exchange::semiImplicit;
         } else {
             args.unknownKeyword(key,
                                 "model, gasVelocity, voidFraction, pressureGradient, gasDensity, gasViscosity, "
-                                "sauterDiameter, integration");
+                                "sauterDiameter, integration, exchange");
         }
     }
     if (!haveModel) args.fail("missing keyword 'model' (drag law, one of " + drag::dragLawNames() + ")");
@@ -77,19 +80,23 @@ FixDragDense::FixDragDense(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
     peratom_flag = 1;
     size_peratom_cols = 3;
     peratom_freq = 1;
+    restart_peratom = 1;  // K, so that a resumed conservative run freezes the drag the uninterrupted one froze
 
     grow_arrays(atom->nmax);
     atom->add_callback(0);
+    atom->add_callback(1);
 }
 
 FixDragDense::~FixDragDense() {
     atom->delete_callback(id, 0);
+    atom->delete_callback(id, 1);
     memory->destroy(dragForce_);
     memory->destroy(dragCoefficient_);
     memory->destroy(gasVelocity_);
     memory->destroy(gasPressureGradient_);
     memory->destroy(gasVoidFraction_);
     memory->destroy(gasSauter_);
+    memory->destroy(frozenDrag_);
 }
 
 int FixDragDense::setmask() { return FixConst::POST_FORCE; }
@@ -119,12 +126,28 @@ void FixDragDense::init() {
 }
 
 // A run starts from full-step velocities v_n and the first half kick of velocity Verlet lasts dt/2.
-void FixDragDense::setup(int /*vflag*/) { applyDrag(0.5 * update->dt); }
+void FixDragDense::setup(int /*vflag*/) {
+    impulse_[0] = impulse_[1] = impulse_[2] = 0.0;
+    applyDrag(0.5 * update->dt, 0.5 * update->dt, true);
+}
 
-// Between the half kicks: v is v_{n+1/2} and the next kick pair moves it to v_{n+3/2} over dt.
-void FixDragDense::post_force(int /*vflag*/) { applyDrag(update->dt); }
+// Between the half kicks: v is v_{n+1/2} and the next kick pair moves it to v_{n+3/2} over dt. The force of
+// the last step of a run drives only its final half kick: the next run's set-up evaluates the force anew.
+void FixDragDense::post_force(int /*vflag*/) {
+    const bool last = update->ntimestep == update->laststep;
+    applyDrag(update->dt, last ? 0.5 * update->dt : update->dt, false);
+}
 
-void FixDragDense::applyDrag(double h) {
+// Whether K (dragCoefficient_) belongs to the current particles: evaluated with this particle count, or
+// restored from the restart file for every particle before the first evaluation. Collective.
+bool FixDragDense::coefficientsValid() {
+    if (evaluations_ > 0) return static_cast<double>(atom->natoms) == natomsEvaluated_;
+    double restored = static_cast<double>(restoredAtoms_), total = 0.0;
+    MPI_Allreduce(&restored, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+    return total == static_cast<double>(atom->natoms) && atom->natoms > 0;
+}
+
+void FixDragDense::applyDrag(double h, double kick, bool freeze) {
     if (atom->nmax > capacity_) grow_arrays(atom->nmax);
     const int nlocal = atom->nlocal;
     double** x = atom->x;
@@ -135,6 +158,16 @@ void FixDragDense::applyDrag(double h) {
     const int* mask = atom->mask;
     const int* tag = atom->tag;
     const bool exponential = integration_ == Integration::exponential;
+    const bool conservative = exchange_ == Exchange::conservative;
+    // exchange conservative, at the set-up of a run: F = K (u_g - v) from the K that the coupling mapped
+    // (the last evaluation's, before this one overwrites it), frozen for the run of (laststep - firststep) dt.
+    const bool frozenValid = conservative && freeze && coefficientsValid();
+    const double runTime = static_cast<double>(update->laststep - update->firststep) * update->dt;
+    if (conservative && freeze) {
+        local_ = ExchangeSummary();
+        local_.noCoefficients = !frozenValid;
+        local_.runTime = runTime;
+    }
 
     cfd::ParticleView particles;
     particles.count = static_cast<std::size_t>(nlocal);
@@ -160,6 +193,7 @@ void FixDragDense::applyDrag(double h) {
             if (!(mask[i] & groupbit)) {
                 drag[0] = drag[1] = drag[2] = 0.0;
                 dragCoefficient_[i] = 0.0;
+                frozenDrag_[i][3] = 0.0;
                 continue;
             }
             const double* u = gas.velocity[i];
@@ -174,6 +208,22 @@ void FixDragDense::applyDrag(double h) {
             epsI = epsI < 0.0 ? 0.0 : (epsI > phi ? phi : epsI);
             const double dS = gas.sauterDiameter.known() && gas.sauterDiameter[i] > 0.0 ? gas.sauterDiameter[i] : d;
             const double w[3] = {u[0] - v[i][0], u[1] - v[i][1], u[2] - v[i][2]};  // u_g - v
+            if (conservative && freeze) {
+                // Explicit over the run: the slip u_g - v of a particle under drag alone becomes
+                // (1 - K dt_run/m) times itself, without reversing only for K dt_run/m < 1.
+                const double Kmapped = dragCoefficient_[i];
+                const double ratio = Kmapped * runTime / rmass[i];
+                const bool frozen = frozenValid && std::isfinite(ratio) && ratio < 1.0;
+                for (int c = 0; c < 3; ++c) frozenDrag_[i][c] = frozen ? Kmapped * w[c] : 0.0;
+                frozenDrag_[i][3] = frozen ? 1.0 : 0.0;
+                ++(frozen ? local_.frozen : local_.semiImplicit);
+                if (frozenValid && !(ratio <= local_.worstRatio)) {
+                    local_.worstRatio = ratio;
+                    local_.worstK = Kmapped;
+                    local_.worstMass = rmass[i];
+                    local_.worstTag = tag[i];
+                }
+            }
             const double slip = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
             const auto state =
                 drag::DragState::polydisperse(phi, epsI, slip, d, dS, gas.gasDensity[i], gas.gasViscosity[i]);
@@ -181,7 +231,9 @@ void FixDragDense::applyDrag(double h) {
             const double volume = denseBed::closures::sphereVolume(d);
             const double pressure[3] = {-volume * gradP[0], -volume * gradP[1], -volume * gradP[2]};
 
-            if (exponential) {
+            if (conservative && frozenDrag_[i][3] > 0.0) {
+                for (int c = 0; c < 3; ++c) drag[c] = frozenDrag_[i][c];
+            } else if (exponential) {
                 // Total force m (v_inf - v)(1 - e^{-K h/m})/h with v_inf = u_g + F_o/K, F_o = f + pressure:
                 // drag = r K (u_g - v) - (1 - r) F_o with r = (1 - e^{-x})/x, x = K h/m.
                 const double xK = K * h / rmass[i];
@@ -195,9 +247,11 @@ void FixDragDense::applyDrag(double h) {
             for (int c = 0; c < 3; ++c) {
                 f[i][c] += drag[c] + pressure[c];
                 localTotal_[c] += drag[c];
+                impulse_[c] += drag[c] * kick;
             }
             dragCoefficient_[i] = K;
         }
+        natomsEvaluated_ = static_cast<double>(atom->natoms);
     } catch (const std::exception& e) {
         std::ostringstream msg;
         msg << labelOf(id) << ": model " << law_.name << ", gas field '" << provider_->describe() << "'";
@@ -235,6 +289,7 @@ void FixDragDense::grow_arrays(int nmax) {
     memory->grow(gasPressureGradient_, nmax, 3, "drag/dense:gasPressureGradient");
     memory->grow(gasVoidFraction_, nmax, "drag/dense:gasVoidFraction");
     memory->grow(gasSauter_, nmax, "drag/dense:gasSauter");
+    memory->grow(frozenDrag_, nmax, 4, "drag/dense:frozenDrag");
     const double unset = std::numeric_limits<double>::quiet_NaN();
     for (int i = capacity_; i < nmax; ++i) {
         dragForce_[i][0] = dragForce_[i][1] = dragForce_[i][2] = 0.0;
@@ -242,6 +297,7 @@ void FixDragDense::grow_arrays(int nmax) {
         for (int c = 0; c < 3; ++c) gasVelocity_[i][c] = gasPressureGradient_[i][c] = 0.0;
         gasVoidFraction_[i] = unset;
         gasSauter_[i] = 0.0;
+        for (int c = 0; c < 4; ++c) frozenDrag_[i][c] = 0.0;
     }
     capacity_ = nmax;
     array_atom = dragForce_;
@@ -253,13 +309,14 @@ void FixDragDense::copy_arrays(int i, int j, int /*delflag*/) {
         gasVelocity_[j][c] = gasVelocity_[i][c];
         gasPressureGradient_[j][c] = gasPressureGradient_[i][c];
     }
+    for (int c = 0; c < 4; ++c) frozenDrag_[j][c] = frozenDrag_[i][c];
     dragCoefficient_[j] = dragCoefficient_[i];
     gasVoidFraction_[j] = gasVoidFraction_[i];
     gasSauter_[j] = gasSauter_[i];
 }
 
 namespace {
-constexpr int exchangeWidth = 12;  // drag force 3, K 1, u_g 3, grad p 3, eps_g 1, <d> 1
+constexpr int exchangeWidth = 16;  // drag force 3, K 1, u_g 3, grad p 3, eps_g 1, <d> 1, frozen drag 4
 }
 
 int FixDragDense::pack_exchange(int i, double* buf) {
@@ -270,6 +327,7 @@ int FixDragDense::pack_exchange(int i, double* buf) {
     for (int c = 0; c < 3; ++c) buf[m++] = gasPressureGradient_[i][c];
     buf[m++] = gasVoidFraction_[i];
     buf[m++] = gasSauter_[i];
+    for (int c = 0; c < 4; ++c) buf[m++] = frozenDrag_[i][c];
     return m;
 }
 
@@ -282,7 +340,49 @@ int FixDragDense::unpack_exchange(int nlocal, double* buf) {
     for (int c = 0; c < 3; ++c) gasPressureGradient_[nlocal][c] = buf[m++];
     gasVoidFraction_[nlocal] = buf[m++];
     gasSauter_[nlocal] = buf[m++];
+    for (int c = 0; c < 4; ++c) frozenDrag_[nlocal][c] = buf[m++];
     return m;
+}
+
+// Per-atom restart data (LAMMPS convention: the count of values, itself included, then the values): K.
+int FixDragDense::pack_restart(int i, double* buf) {
+    buf[0] = 2.0;
+    buf[1] = dragCoefficient_[i];
+    return 2;
+}
+
+void FixDragDense::unpack_restart(int nlocal, int nth) {
+    if (nlocal >= capacity_) grow_arrays(atom->nmax > nlocal ? atom->nmax : nlocal + 1);
+    double** extra = atom->extra;
+    int m = 0;
+    for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
+    dragCoefficient_[nlocal] = extra[nlocal][m + 1];
+    ++restoredAtoms_;
+}
+
+int FixDragDense::size_restart(int /*i*/) { return 2; }
+int FixDragDense::maxsize_restart() { return 2; }
+
+void FixDragDense::dragImpulse(double out[3]) { MPI_Allreduce(impulse_, out, 3, MPI_DOUBLE, MPI_SUM, world); }
+
+FixDragDense::ExchangeSummary FixDragDense::exchangeSummary() {
+    ExchangeSummary s = local_;
+    const long counts[2] = {local_.frozen, local_.semiImplicit};
+    long total[2] = {0, 0};
+    MPI_Allreduce(counts, total, 2, MPI_LONG, MPI_SUM, world);
+    s.frozen = total[0];
+    s.semiImplicit = total[1];
+    int me = 0;
+    MPI_Comm_rank(world, &me);
+    struct { double value; int rank; } mine = {local_.worstRatio, me}, worst = {0.0, 0};
+    MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+    double values[3] = {local_.worstK, local_.worstMass, static_cast<double>(local_.worstTag)};
+    MPI_Bcast(values, 3, MPI_DOUBLE, worst.rank, world);
+    s.worstRatio = worst.value;
+    s.worstK = values[0];
+    s.worstMass = values[1];
+    s.worstTag = static_cast<int>(values[2]);
+    return s;
 }
 
 double FixDragDense::memory_usage() { return static_cast<double>(exchangeWidth) * sizeof(double) * capacity_; }

@@ -9,6 +9,7 @@
 //
 //   fix ID group drag/dense model <law> [gasVelocity ux uy uz] [voidFraction e] [pressureGradient gx gy gz]
 //       [gasDensity r] [gasViscosity m] [sauterDiameter d] [integration exponential|explicit]
+//       [exchange semiImplicit|conservative]
 //
 // integration exponential (default): the velocity relaxes exactly over each step towards
 // v_inf = u_g + F_other/K (docs/liggghts/fix-drag-dense.md), stable for any K dt/m; the fix must then be
@@ -18,10 +19,24 @@
 // -V_p grad p (dragForce(), extract("dragForce"), per-atom output f_ID[1..3]) and K (dragCoefficient(),
 // extract("dragCoefficient")). Global vector (3): the total drag force on the group.
 //
+// exchange conservative (docs/cfd-dem.md, "Momentum exchange"): each run (one flow step's
+// sub-cycle) gives particle a the constant drag F_a = K_a (u_g,a - v_a), with K_a and v_a as they are at the
+// start of the run (those the coupling mapped to the gas: Ksl = sum w K / V, Us = sum w K v / sum w K) and
+// u_g,a this run's gas values: sum_a F_a dt_run is then the gas's implicit drag impulse of the last flow
+// step, to round-off. The frozen force is explicit over the run; a particle with K dt_run / m >= 1, or every
+// particle when no K was evaluated (or restored from a restart) for the current particles, gets the
+// semiImplicit update of `integration` for that run. K is still evaluated every step (for the next map).
+// exchange semiImplicit (default): the drag of `integration` from the current K and v every step.
+// Either way dragImpulse() is the drag impulse the particles received over the last run, sum of drag times
+// the kick each force evaluation drives (velocity Verlet: dt/2 at setup and at the last step, dt between).
+// K is written to restart files (per-atom restart data), so a resumed run freezes what the uninterrupted
+// one froze.
+//
 // Coupled runs (denseDemFoam): atomGasField() switches the fix to per-atom gas values (u_g, grad p, eps_g,
 // <d>) that the coupling fills for the local atoms before each sub-cycle. They are atom properties: they
 // move with their atom when LIGGGHTS sorts the atoms or migrates them to another rank inside the
-// sub-cycle (copy_arrays, pack_exchange / unpack_exchange), so a parallel run needs no re-send.
+// sub-cycle (copy_arrays, pack_exchange / unpack_exchange), so a parallel run needs no re-send; so does the
+// frozen drag of exchange conservative.
 #include "denseBed/cfdDem/GasFieldProvider.h"
 #include "denseBed/closures/drag/DragLaws.h"
 #include "fix.h"
@@ -31,6 +46,7 @@ namespace LAMMPS_NS {
 class FixDragDense : public Fix {
 public:
     enum class Integration { exponential, explicit_ };
+    enum class Exchange { semiImplicit, conservative };
 
     FixDragDense(LAMMPS* lmp, int narg, char** arg);
     ~FixDragDense() override;
@@ -47,6 +63,10 @@ public:
     int pack_exchange(int i, double* buf) override;
     int unpack_exchange(int nlocal, double* buf) override;
     double memory_usage() override;
+    int pack_restart(int i, double* buf) override;
+    void unpack_restart(int nlocal, int nth) override;
+    int size_restart(int i) override;
+    int maxsize_restart() override;
 
     // The per-atom gas values of the local atoms, to be filled now ([nlocal][3] packed vectors, [nlocal]
     // scalars); serves them to the drag from the next run on (with gasDensity/gasViscosity of the
@@ -73,9 +93,26 @@ public:
     const double* dragCoefficient() const { return dragCoefficient_; }
     const denseBed::closures::drag::DragLawEntry& law() const { return law_; }
     Integration integration() const { return integration_; }
+    Exchange exchange() const { return exchange_; }
+
+    // The drag impulse [N s] the particles received over the last run, summed over the ranks (collective).
+    void dragImpulse(double out[3]);
+    // exchange conservative, last run (collective): particles with a frozen drag, particles integrated
+    // semiImplicit, whether that was for want of drag coefficients, and the largest K dt_run / m with its
+    // particle (tag, K, m; tag -1 when there were no particles).
+    struct ExchangeSummary {
+        long frozen = 0, semiImplicit = 0;
+        bool noCoefficients = false;
+        double worstRatio = 0.0, worstK = 0.0, worstMass = 0.0, runTime = 0.0;
+        int worstTag = -1;
+    };
+    ExchangeSummary exchangeSummary();
 
 private:
-    void applyDrag(double dt);
+    // h: the step of the exponential update; kick: the time the force drives the velocity (the impulse
+    // weight); freeze: the set-up of a run, where exchange conservative fixes the drag of the run.
+    void applyDrag(double h, double kick, bool freeze);
+    bool coefficientsValid();
 
     class AtomGasProvider final : public denseBed::cfdDem::GasFieldProvider {
     public:
@@ -90,6 +127,7 @@ private:
 
     denseBed::closures::drag::DragLawEntry law_{};
     Integration integration_ = Integration::exponential;
+    Exchange exchange_ = Exchange::semiImplicit;
     denseBed::cfdDem::UniformGasField uniform_;
     denseBed::cfdDem::GasFieldProvider* provider_ = &uniform_;
 
@@ -99,6 +137,7 @@ private:
     double** gasPressureGradient_ = nullptr;
     double* gasVoidFraction_ = nullptr;  // NaN: not filled
     double* gasSauter_ = nullptr;
+    double** frozenDrag_ = nullptr;      // [nmax][4]: frozen drag of this run [N], 1 frozen / 0 semiImplicit
     int capacity_ = 0;
     AtomGasProvider atomGas_{*this};
     bool atomSauter_ = false;
@@ -107,6 +146,11 @@ private:
     double localTotal_[3] = {0.0, 0.0, 0.0};
     double globalTotal_[3] = {0.0, 0.0, 0.0};
     long evaluations_ = 0, reducedAt_ = -1;  // force evaluations so far; the one last reduced
+    double natomsEvaluated_ = -1.0;          // atom->natoms at the last force evaluation
+    long restoredAtoms_ = 0;                 // local atoms whose K came from a restart file
+
+    double impulse_[3] = {0.0, 0.0, 0.0};   // local drag impulse of this run [N s]
+    ExchangeSummary local_;                  // this rank's part (worst: its own particles)
 };
 
 }  // namespace LAMMPS_NS

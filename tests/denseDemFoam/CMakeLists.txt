@@ -22,5 +22,13 @@ add_test(NAME denseDemFoam.umfRamp COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_umf_r
 set_tests_properties(denseDemFoam.umfRamp PROPERTIES LABELS "foam;cfdDem;solver;long"
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 900)
 add_test(NAME denseDemFoam.restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
-set_tests_properties(denseDemFoam.restart PROPERTIES LABELS "foam;cfdDem;solver"
+add_test(NAME denseDemFoam.restartConservative
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} conservative)
+set_tests_properties(denseDemFoam.restart denseDemFoam.restartConservative PROPERTIES LABELS "foam;cfdDem;solver"
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600)
+# Momentum exchange (issue #4 Deliver 2): conservative |P - G_prev|/|G_prev| <= 1e-12 every flow step, the
+# semi-implicit mismatch reported and larger, the K dt_flow/m >= 1 fallback named (run_momentum_exchange.sh).
+add_test(NAME denseDemFoam.momentumExchange
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_momentum_exchange.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(denseDemFoam.momentumExchange PROPERTIES LABELS "foam;cfdDem;solver"
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 300)

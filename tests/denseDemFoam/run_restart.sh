@@ -2,12 +2,16 @@
 # Restart of denseDemFoam: a run to 0.02 s, and a run to 0.01 s restarted from its 0.01 time directory
 # (gas fields in binary + liggghts.restart) to 0.02 s, must give the same particles: same count and
 # total mass, positions within 1e-10 relative (issue "Reliability" item 1), velocities reported.
-# Usage: run_restart.sh <build/bin>
+# With a momentumExchange mode (docs/cfd-dem.md) the case runs in it; conservative: the resumed run must
+# also freeze the drag from the restored K at once (no semi-implicit first flow step).
+# Usage: run_restart.sh <build/bin> [conservative|semiImplicit]
 set -euo pipefail
-bin=${1:?usage: run_restart.sh <bin dir>}
+bin=${1:?usage: run_restart.sh <bin dir> [momentumExchange]}
+mode=${2:-}
 . "$(dirname "$0")/caseEnvironment.sh"
 run() { (cd "$1" && "$bin/denseDemFoam" > "log.denseDemFoam.$2" 2>&1) || { tail -20 "$1/log.denseDemFoam.$2"; echo FAIL; exit 1; }; }
 cp -r "$here/restartBubbling" "$work/straight"
+[ -z "$mode" ] || echo "momentumExchange    $mode;" >> "$work/straight/constant/couplingProperties"
 (cd "$work/straight" && blockMesh > log.blockMesh 2>&1)
 cp -r "$work/straight" "$work/restarted"
 run "$work/straight" all
@@ -16,6 +20,13 @@ run "$work/restarted" first
 sed -i 's/^endTime         0.01;/endTime         0.02;/; s/^startFrom       startTime;/startFrom       latestTime;/' "$work/restarted/system/controlDict"
 run "$work/restarted" second
 grep -q "DEM resumed from" "$work/restarted/log.denseDemFoam.second" || { echo "FAIL: the second run did not resume the DEM"; exit 1; }
+if [ "$mode" = conservative ]; then
+  grep -q "momentum exchange conservative," "$work/restarted/log.denseDemFoam.second" || { echo "FAIL: not conservative"; exit 1; }
+  if grep -q "semi-implicit in this flow step" "$work/restarted/log.denseDemFoam.second"; then
+    echo "FAIL: the resumed conservative run did not freeze the drag from the restored K"; exit 1
+  fi
+  echo "conservative: the resumed run froze the drag from the restored K in all its flow steps"
+fi
 awk 'FNR == 1 { file++ }
      NF == 9 && $1 ~ /^[0-9]+$/ {
        if (file == 1) { x[$1] = $3; y[$1] = $4; z[$1] = $5; r[$1] = $9; n1++; m1 += $9^3 }

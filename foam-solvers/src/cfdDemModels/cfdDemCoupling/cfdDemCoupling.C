@@ -263,6 +263,17 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
     }
     drag.gasDensity = gasDensity_;
     drag.gasViscosity = gasViscosity_;
+    {
+        const word exchange(dict_.getOrDefault<word>("momentumExchange", "semiImplicit"));
+        if (exchange != "conservative" && exchange != "semiImplicit")
+        {
+            FatalIOErrorInFunction(dict_)
+                << "momentumExchange: unknown mode '" << exchange << "' (valid: conservative, semiImplicit) in "
+                << dict_.objectPath() << exit(FatalIOError);
+        }
+        conservative_ = exchange == "conservative";
+        drag.conservative = conservative_;
+    }
     try
     {
         // Resuming from a written time: the DEM state written there with it.
@@ -336,6 +347,7 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
     Info<< "CFD-DEM coupling: LIGGGHTS script " << script
         << " (LIGGGHTS log: " << (casePath/"log.liggghts") << ")" << nl
         << "    drag " << drag.law << ", void-fraction kernel " << kernel_->name()
+        << ", momentum exchange " << (conservative_ ? "conservative" : "semiImplicit")
         << ", " << clock_->demStepsPerFlowStep() << " DEM steps of "
         << dem_->timestep() << " s per flow step, " << dem_->globalCount()
         << " particles" << nl;
@@ -693,7 +705,14 @@ Foam::scalar Foam::cfdDemCoupling::particleVolume() const
 }
 
 
-void Foam::cfdDemCoupling::report(const volScalarField& alpha, scalar gasSeconds)
+void Foam::cfdDemCoupling::report
+(
+    const volScalarField& alpha,
+    const volVectorField& U,
+    const volScalarField& Ksl,
+    const volVectorField& Us,
+    scalar gasSeconds
+)
 {
     gasSeconds_ += gasSeconds;
     // Global: the limiter's cells summed over the processors, the time shares of the slowest processor.
@@ -719,4 +738,52 @@ void Foam::cfdDemCoupling::report(const volScalarField& alpha, scalar gasSeconds
             << returnReduce(local, maxOp<label>()) << ", copies sent to gas ranks "
             << returnReduce(label(distributed_map_->exchange().sentCount()), sumOp<label>()) << endl;
     }
+
+    // Momentum exchange. G: what the gas's implicit drag -Ksl (U - Us) took from it this flow step, with the
+    // final U of the PIMPLE loop (UEqn.H). P: what the drag gave the particles over this sub-cycle (fix
+    // drag/dense, sum of drag times kick). Conservative: P pairs with the G of the previous flow step.
+    const vector G
+    (
+        mesh_.time().deltaTValue()
+       *gSum(Ksl.primitiveField()*mesh_.V().field()*(U.primitiveField() - Us.primitiveField()))
+    );
+    const denseBed::liggghts::ExchangeReport ex = dem_->exchangeReport();
+    const vector P(ex.impulse[0], ex.impulse[1], ex.impulse[2]);
+    Info<< "    momentum exchange " << (conservative_ ? "conservative" : "semiImplicit")
+        << ": gas drag impulse G = " << G << " N s, particle drag impulse P = " << P
+        << " N s, |P - G_prev|/|G_prev| = ";
+    if (havePreviousGasImpulse_ && mag(previousGasImpulse_) > 0)
+    {
+        Info<< mag(P - previousGasImpulse_)/mag(previousGasImpulse_);
+    }
+    else
+    {
+        Info<< "n/a (no gas impulse before this flow step)";
+    }
+    if (conservative_)
+    {
+        Info<< "; max K dt_flow/m " << ex.worstRatio;
+    }
+    Info<< endl;
+    if (conservative_ && ex.semiImplicit > 0)
+    {
+        Info<< "    momentum exchange conservative: " << ex.semiImplicit << " of "
+            << ex.frozen + ex.semiImplicit << " particles semi-implicit in this flow step: ";
+        if (ex.noCoefficients)
+        {
+            Info<< "no drag coefficients mapped before it (the first flow step of a run not resumed from a "
+                << "liggghts.restart that holds them, or particles inserted or deleted), so P does not pair "
+                << "with G_prev";
+        }
+        else
+        {
+            Info<< "K dt_flow/m >= 1, where the frozen drag (explicit over the flow step) would reverse the slip "
+                << "(worst: particle " << ex.worstTag << ", K = " << ex.worstK << " kg/s, m = " << ex.worstMass
+                << " kg, dt_flow = " << ex.flowStep << " s, K dt_flow/m = " << ex.worstRatio << "); their P "
+                << "is not G. Remedy: a smaller deltaT in system/controlDict, or momentumExchange semiImplicit";
+        }
+        Info<< endl;
+    }
+    previousGasImpulse_ = G;
+    havePreviousGasImpulse_ = true;
 }

@@ -13,10 +13,20 @@ Description
         gasDensity          1.2;           // [kg/m3]
         gasViscosity        1.8e-5;        // [Pa s]
         minVoidFraction     0.3;           // below it solids are moved to neighbours
+        momentumExchange    semiImplicit;  // semiImplicit | conservative (docs/cfd-dem.md)
 
     The DEM sub-cycles deltaT/demTimestep steps per flow step (one source of
     truth: denseBed::cfdDem::CouplingClock; an error names both values if the
     ratio is not an integer).
+
+    momentumExchange conservative: the particles of flow step n+1 get the
+    constant drag K_p (sum_c w_pc U_c - v_p) with the K_p, v_p and weights
+    that built Ksl and Us of flow step n, so that their drag impulse P over
+    the sub-cycle equals the gas's implicit drag impulse
+    G = sum_c Ksl_c (U_c - Us_c) V_c deltaT of step n to round-off (the
+    gather is the transpose of the scatter). Logged every flow step with
+    |P - G_prev|/|G_prev|; particles with K dt/m >= 1 fall back to the
+    semi-implicit update, named in the log.
 
     Parallel runs (-parallel, docs/parallel.md): LIGGGHTS keeps its own spatial
     decomposition and OpenFOAM its decomposePar one. Each DEM rank sends each
@@ -91,6 +101,7 @@ class cfdDemCoupling
     scalar gasDensity_;
     scalar gasViscosity_;
     scalar minVoidFraction_;
+    bool conservative_ = false;  // momentumExchange conservative
     foamMeshView meshView_;
     std::unique_ptr<denseBed::cfdDem::VoidFractionKernel> kernel_;
     std::unique_ptr<denseBed::liggghts::DemBridge> dem_;
@@ -115,6 +126,9 @@ class cfdDemCoupling
     denseBed::cfdDem::LimiterReport limiter_;
     scalar volumeError_ = 0;  // |mapped solid volume / particle volume - 1|
     scalar demSeconds_ = 0, mapSeconds_ = 0, gasSeconds_ = 0;  // summed over the run
+    // The gas's implicit drag impulse of the last flow step [N s] (all processors), if there was one.
+    vector previousGasImpulse_ = Zero;
+    bool havePreviousGasImpulse_ = false;
 
     void updateMap();
 
@@ -146,9 +160,18 @@ public:
     //- |mapped solid volume / particle volume - 1| of the last mapParticles (all ranks).
     scalar volumeError() const { return volumeError_; }
 
-    //- One log line: DEM steps, particles, limiter events and the time split of the run so far
-    //  (gasSeconds: the gas solve of this flow step, added to the sum).
-    void report(const volScalarField& alpha, scalar gasSeconds);
+    //- The log of a flow step: DEM steps, particles, limiter events and the time split of the run so far
+    //  (gasSeconds: the gas solve of this flow step, added to the sum); the momentum exchange: the gas's
+    //  implicit drag impulse G = sum Ksl (U - Us) V deltaT with the final U, the particles' drag impulse P
+    //  over the sub-cycle and |P - G_prev|/|G_prev|.
+    void report
+    (
+        const volScalarField& alpha,
+        const volVectorField& U,
+        const volScalarField& Ksl,
+        const volVectorField& Us,
+        scalar gasSeconds
+    );
 };
 
 } // End namespace Foam
