@@ -8,8 +8,15 @@
 // the viscous production (~ sqrt theta) and kappa are at theta_old.
 // Only the kinetic P_s enters the production; the frictional P_f does no
 // work on the fluctuations.
-if (models.transportTheta())
+// An algebraic theta (updateClosures.H) skips this equation; benchmarkDisableSkips (tfmModels.H) solves it
+// anyway and puts the algebraic theta back, bitwise (bench/skip/run_skip.sh).
+if (models.transportTheta() || models.benchmarkNoSkip())
 {
+    autoPtr<volScalarField> algebraicTheta;
+    if (!models.transportTheta())
+    {
+        algebraicTheta.reset(new volScalarField("ThetaAlgebraic", Theta));
+    }
     const volTensorField gradU1(fvc::grad(U1));
     const volSymmTensorField D(symm(gradU1));
     const volScalarField divU(tr(D));
@@ -35,6 +42,10 @@ if (models.transportTheta())
     ThetaEqn.solve();
     Theta.max(dimensionedScalar(Theta.dimensions(), Zero));
     Theta.correctBoundaryConditions();
+    if (algebraicTheta.valid())
+    {
+        Theta == algebraicTheta();
+    }
 }
 Info<< "Theta: min " << gMin(Theta.primitiveField()) << " max " << gMax(Theta.primitiveField())
     << " mean " << setprecision(12) << Theta.weightedAverage(mesh.V()).value() << setprecision(6) << endl;

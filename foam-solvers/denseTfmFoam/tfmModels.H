@@ -127,6 +127,7 @@ private:
     scalar residualAlphaKtgf_;
     scalar thetaMax_;
     scalar velocityLimit_;        // a solids or gas speed above this stops the run [m/s]
+    bool benchmarkNoSkip_;        // benchmarking only: do the work an algebraic theta skips
 
     autoPtr<densePhase::frictionalPressure> friction_;
 
@@ -273,6 +274,15 @@ public:
         residualAlphaKtgf_ = dict_.getOrDefault<scalar>("residualAlphaKtgf", 1e-3);
         thetaMax_ = dict_.getOrDefault<scalar>("thetaMax", 100.0);
         velocityLimit_ = dict_.found("velocityLimit") ? readPositive<scalar>(dict_, "velocityLimit") : 100.0;
+        // Benchmarking switch (bench/skip/run_skip.sh, issue 9 §2): with an algebraic theta also evaluate
+        // the conductivity and assemble and solve the theta transport equation, then discard both. The
+        // results are bitwise those without it; only the cost of the skipped work is added.
+        benchmarkNoSkip_ = dict_.getOrDefault<Switch>("benchmarkDisableSkips", false);
+        if (benchmarkNoSkip_)
+        {
+            Info<< "tfmProperties: benchmarkDisableSkips yes: the work skipped for an algebraic theta is "
+                << "done and discarded (benchmarking only)" << endl;
+        }
 
         friction_.reset(new densePhase::frictionalPressure(dict_, "tfmProperties", maxPacking_));
 
@@ -305,6 +315,10 @@ public:
         scalar velocityLimit() const { return velocityLimit_; }
         scalar residualAlpha() const { return residualAlpha_; }
         bool transportTheta() const { return thetaModel_ == thetaModel::transport; }
+        //- Benchmarking: solve (and discard) the theta equation of an algebraic theta
+        bool benchmarkNoSkip() const { return benchmarkNoSkip_; }
+        //- The conductivity kappa_s: only the theta transport equation uses it
+        bool needConductivity() const { return transportTheta() || benchmarkNoSkip_; }
 
 
     //- Solids fraction the closures see, counted when it is moved
@@ -367,6 +381,7 @@ public:
         using namespace ::denseBed::closures::kineticTheory;
         label nLimited = 0;
         label celli = 0;
+        const bool conductivity = needConductivity();
         try
         {
             forAll(alpha, i)
@@ -379,7 +394,12 @@ public:
                 k.p1[i] = pressure_.pressure(s);
                 k.mu1[i] = viscosity_.shearViscosity(s);
                 k.lambda1[i] = solidsBulkViscosity(s);
-                k.kappa1[i] = conductivity_.conductivity(s);
+                if (conductivity)
+                {
+                    // Only the theta transport equation uses kappa_s: an
+                    // algebraic theta leaves it at zero (issue 9 §2).
+                    k.kappa1[i] = conductivity_.conductivity(s);
+                }
                 k.gamma01[i] = dissipation_.rate(s);
                 k.gamma11[i] = dissipation_.divergenceCoefficient(s);
 

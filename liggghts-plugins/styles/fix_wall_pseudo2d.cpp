@@ -11,6 +11,7 @@
 #include "fix_property_atom.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 
 namespace ct = denseBed::closures::contact;
@@ -42,11 +43,13 @@ FixWallPseudo2d::FixWallPseudo2d(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
         } else if (key == "et") {
             et = args.number(key, 0.0, 1.0, "(0, 1]", true);
             haveEt = true;
+        } else if (key == "nearWallList") {
+            nearWallList_ = args.word(key, "yes|no") == "yes";
         } else if (key == "friction") {
             friction_ = args.number(key, 0.0, 1e300, "[0, inf)");
             haveFriction = true;
         } else {
-            args.unknownKeyword(key, "axis, lo, hi, kn, en, et, friction");
+            args.unknownKeyword(key, "axis, lo, hi, kn, en, et, friction, nearWallList");
         }
     }
     if (!hasLo_ && !hasHi_) args.fail("needs at least one wall: 'lo <position>' and/or 'hi <position>'");
@@ -75,6 +78,7 @@ FixWallPseudo2d::FixWallPseudo2d(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
 FixWallPseudo2d::~FixWallPseudo2d() {
     memory->destroy(localFriction_);
     memory->destroy(globalFriction_);
+    memory->destroy(nearWall_);
     delete[] historyId_;
 }
 
@@ -102,74 +106,121 @@ void FixWallPseudo2d::init() {
         modify->find_fix_property(historyId_, "property/atom", "vector", 6, 0, style));
 }
 
-void FixWallPseudo2d::setup(int /*vflag*/) { applyWalls(false); }
+void FixWallPseudo2d::setup(int /*vflag*/) { applyWalls(false, true); }
 
-void FixWallPseudo2d::post_force(int /*vflag*/) { applyWalls(true); }
+void FixWallPseudo2d::post_force(int /*vflag*/) {
+    // The near-wall list holds while the neighbour lists do: rebuilt with them, and only under the
+    // settings that guarantee a build before any particle has moved skin/2 (every 1, delay 0, check yes).
+    const bool listValid = nearWallList_ && neighbor->every == 1 && neighbor->delay == 0 &&
+                           neighbor->dist_check == 1 && listBuild_ == neighbor->ncalls &&
+                           listNlocal_ == atom->nlocal;
+    applyWalls(true, !listValid);
+}
 
-void FixWallPseudo2d::applyWalls(bool updateHistory) {
+void FixWallPseudo2d::applyWalls(bool updateHistory, bool fullScan) {
+    const int nlocal = atom->nlocal;
+    for (int k = 0; k < size_vector; ++k) localFriction_[k] = 0.0;
+    if (!fullScan) {
+        // Between builds: the listed particles only; an unlisted one is more than R + skin/2 from both
+        // walls (its history was zeroed at the build).
+        double** x = atom->x;
+        const double* radius = atom->radius;
+        double** hist = history_->array_atom;
+        for (int k = 0; k < nNearWall_; ++k) {
+            const int i = nearWall_[k];
+            const double c = x[i][axis_], R = radius[i];
+            for (int wall = 0; wall < 2; ++wall) {
+                const bool exists = wall == 0 ? hasLo_ : hasHi_;
+                const double gap = wall == 0 ? c - lo_ : hi_ - c;
+                if (!exists || gap >= R) {
+                    double* deltaT = &hist[i][3 * wall];
+                    deltaT[0] = deltaT[1] = deltaT[2] = 0.0;
+                    continue;
+                }
+                contact(i, wall, gap, updateHistory);
+            }
+        }
+        return;
+    }
+    // Every particle (setup, a neighbour-list build, or the list off): contacts, and the list anew.
     double** x = atom->x;
+    const double* radius = atom->radius;
+    const int* mask = atom->mask;
+    double** hist = history_->array_atom;
+    if (nlocal > maxNearWall_) {
+        maxNearWall_ = nlocal;
+        memory->destroy(nearWall_);
+        memory->create(nearWall_, maxNearWall_, "wall/pseudo2d:nearWall");
+    }
+    nNearWall_ = 0;
+    const double margin = neighbor->skin;
+    for (int i = 0; i < nlocal; ++i) {
+        if (!(mask[i] & groupbit)) continue;
+        const double c = x[i][axis_], R = radius[i];
+        bool near = false;
+        for (int wall = 0; wall < 2; ++wall) {
+            const bool exists = wall == 0 ? hasLo_ : hasHi_;
+            const double gap = wall == 0 ? c - lo_ : hi_ - c;  // centre-to-wall distance
+            if (exists && gap < R + margin) near = true;
+            if (!exists || gap >= R) {
+                double* deltaT = &hist[i][3 * wall];
+                deltaT[0] = deltaT[1] = deltaT[2] = 0.0;
+                continue;
+            }
+            contact(i, wall, gap, updateHistory);
+        }
+        if (near) nearWall_[nNearWall_++] = i;
+    }
+    listBuild_ = neighbor->ncalls;
+    listNlocal_ = nlocal;
+}
+
+void FixWallPseudo2d::contact(int i, int wall, double gap, bool updateHistory) {
     double** v = atom->v;
     double** f = atom->f;
     double** omega = atom->omega;
     double** torque = atom->torque;
-    const double* radius = atom->radius;
     const double* rmass = atom->rmass;
     const double* mass = atom->mass;
     const int* type = atom->type;
-    const int* mask = atom->mask;
-    const int nlocal = atom->nlocal;
     const double dt = update->dt;
-    double** hist = history_->array_atom;
-    for (int k = 0; k < size_vector; ++k) localFriction_[k] = 0.0;
+    const double R = atom->radius[i];
+    double* deltaT = &history_->array_atom[i][3 * wall];
+    // n_ab from the particle to the wall (out of the domain), overlap R - gap (models.md §2.5).
+    double n[3] = {0.0, 0.0, 0.0};
+    n[axis_] = wall == 0 ? -1.0 : 1.0;
+    const double overlap = R - gap;
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    const double rootMass = std::sqrt(ct::reducedMassWithWall(m));
+    // T1-8 with v_b = 0, omega_b = 0: v_ab = v_a + R_a omega_a x n.
+    const double* w = omega[i];
+    const double va[3] = {v[i][0] + R * (w[1] * n[2] - w[2] * n[1]), v[i][1] + R * (w[2] * n[0] - w[0] * n[2]),
+                          v[i][2] + R * (w[0] * n[1] - w[1] * n[0])};
+    const double vn = va[axis_] * n[axis_];
+    double vt[3] = {va[0], va[1], va[2]};
+    vt[axis_] = 0.0;
 
-    for (int i = 0; i < nlocal; ++i) {
-        if (!(mask[i] & groupbit)) continue;
-        const double c = x[i][axis_], R = radius[i];
-        for (int wall = 0; wall < 2; ++wall) {
-            double* deltaT = &hist[i][3 * wall];
-            const bool exists = wall == 0 ? hasLo_ : hasHi_;
-            const double gap = wall == 0 ? c - lo_ : hi_ - c;  // centre-to-wall distance
-            if (!exists || gap >= R) {
-                deltaT[0] = deltaT[1] = deltaT[2] = 0.0;
-                continue;
-            }
-            // n_ab from the particle to the wall (out of the domain), overlap R - gap (models.md §2.5).
-            double n[3] = {0.0, 0.0, 0.0};
-            n[axis_] = wall == 0 ? -1.0 : 1.0;
-            const double overlap = R - gap;
-            const double m = rmass ? rmass[i] : mass[type[i]];
-            const double rootMass = std::sqrt(ct::reducedMassWithWall(m));
-            // T1-8 with v_b = 0, omega_b = 0: v_ab = v_a + R_a omega_a x n.
-            const double* w = omega[i];
-            const double va[3] = {v[i][0] + R * (w[1] * n[2] - w[2] * n[1]), v[i][1] + R * (w[2] * n[0] - w[0] * n[2]),
-                                  v[i][2] + R * (w[0] * n[1] - w[1] * n[0])};
-            const double vn = va[axis_] * n[axis_];
-            double vt[3] = {va[0], va[1], va[2]};
-            vt[axis_] = 0.0;
-
-            const double fn = -kn_ * overlap - dampNormalPerRootMass_ * rootMass * vn;  // T1-15
-            double ft[3] = {0.0, 0.0, 0.0};
-            if (friction_ > 0.0) {
-                double s[3] = {deltaT[0], deltaT[1], deltaT[2]};
-                s[axis_] = 0.0;  // the plane's tangent space is fixed: no rotation needed
-                if (updateHistory)
-                    for (int d = 0; d < 3; ++d) s[d] += vt[d] * dt;
-                // T1-16/T1-17 (closures::contact::tangentialForce).
-                ct::tangentialForce(s, vt, kt_, dampTangentialPerRootMass_ * rootMass, friction_, fn, ft);
-                if (updateHistory) deltaT[0] = s[0], deltaT[1] = s[1], deltaT[2] = s[2];
-            }
-            for (int d = 0; d < 3; ++d) f[i][d] += fn * n[d] + ft[d];
-            // T_a = R_a n x F_t.
-            torque[i][0] += R * (n[1] * ft[2] - n[2] * ft[1]);
-            torque[i][1] += R * (n[2] * ft[0] - n[0] * ft[2]);
-            torque[i][2] += R * (n[0] * ft[1] - n[1] * ft[0]);
-            double* sum = &localFriction_[3 * (type[i] - 1)];
-            sum[0] += ft[0], sum[1] += ft[1], sum[2] += ft[2];
-            localFriction_[3 * ntypes_] += 1.0;
-            // Normal load the wall carries (force of the particles on the wall, positive when pressed).
-            localFriction_[3 * ntypes_ + 1 + wall] += -fn;
-        }
+    const double fn = -kn_ * overlap - dampNormalPerRootMass_ * rootMass * vn;  // T1-15
+    double ft[3] = {0.0, 0.0, 0.0};
+    if (friction_ > 0.0) {
+        double s[3] = {deltaT[0], deltaT[1], deltaT[2]};
+        s[axis_] = 0.0;  // the plane's tangent space is fixed: no rotation needed
+        if (updateHistory)
+            for (int d = 0; d < 3; ++d) s[d] += vt[d] * dt;
+        // T1-16/T1-17 (closures::contact::tangentialForce).
+        ct::tangentialForce(s, vt, kt_, dampTangentialPerRootMass_ * rootMass, friction_, fn, ft);
+        if (updateHistory) deltaT[0] = s[0], deltaT[1] = s[1], deltaT[2] = s[2];
     }
+    for (int d = 0; d < 3; ++d) f[i][d] += fn * n[d] + ft[d];
+    // T_a = R_a n x F_t.
+    torque[i][0] += R * (n[1] * ft[2] - n[2] * ft[1]);
+    torque[i][1] += R * (n[2] * ft[0] - n[0] * ft[2]);
+    torque[i][2] += R * (n[0] * ft[1] - n[1] * ft[0]);
+    double* sum = &localFriction_[3 * (type[i] - 1)];
+    sum[0] += ft[0], sum[1] += ft[1], sum[2] += ft[2];
+    localFriction_[3 * ntypes_] += 1.0;
+    // Normal load the wall carries (force of the particles on the wall, positive when pressed).
+    localFriction_[3 * ntypes_ + 1 + wall] += -fn;
 }
 
 double FixWallPseudo2d::compute_vector(int n) {

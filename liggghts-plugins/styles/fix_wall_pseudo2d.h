@@ -9,6 +9,13 @@
 // each atom type, (Fx, Fy, Fz) for type 1, then type 2, ...; then the number of wall contacts; then the
 // normal load carried by the lo wall and by the hi wall [N] (what the particles press on them).
 // Per-atom tangential history (6 values) is kept in fix property/atom "wallHistory_ID" (restart on).
+//
+// Near-wall list (issue 9 §2, default 'nearWallList yes'): at each neighbour-list build every particle is
+// tested and those within R + skin of a wall are listed; until the next build only they are tested. With
+// LIGGGHTS' 'neigh_modify every 1 delay 0 check yes' (delay 0 is what the project's scripts set) no
+// particle moves skin/2 between builds, so an unlisted one cannot touch a wall: results are bitwise those
+// of testing every particle every step ('nearWallList no', kept for benchmarking; other neigh_modify
+// settings also test every particle every step).
 #include "denseBed/closures/contact/SpringDashpot.h"
 #include "fix.h"
 
@@ -29,13 +36,19 @@ public:
     double compute_vector(int n) override;
 
 private:
-    void applyWalls(bool updateHistory);
+    void applyWalls(bool updateHistory, bool fullScan);
+    void contact(int i, int wall, double gap, bool updateHistory);
 
     int axis_ = 2;
     bool hasLo_ = false, hasHi_ = false;
     double lo_ = 0.0, hi_ = 0.0;
     double kn_ = 0.0, kt_ = 0.0, friction_ = 0.0;
     double dampNormalPerRootMass_ = 0.0, dampTangentialPerRootMass_ = 0.0;
+    bool nearWallList_ = true;
+    int* nearWall_ = nullptr;       // local indices of the particles within R + skin of a wall at the last build
+    int nNearWall_ = 0, maxNearWall_ = 0;
+    bigint listBuild_ = -1;         // neighbor->ncalls at the list's build
+    int listNlocal_ = -1;
     FixPropertyAtom* history_ = nullptr;
     char* historyId_ = nullptr;
 

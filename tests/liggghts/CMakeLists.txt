@@ -11,6 +11,7 @@ file(GLOB bad_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/badInput/*.in
 foreach(in ${bad_inputs})
   get_filename_component(name ${in} NAME_WE)
   file(STRINGS ${in} first LIMIT_COUNT 1)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${in})  # an edited expectation reconfigures
   string(REGEX REPLACE "^# expect: " "" expect "${first}")
   add_test(NAME liggghts.badInput.${name} COMMAND denseLiggghts -in ${in} -log none
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

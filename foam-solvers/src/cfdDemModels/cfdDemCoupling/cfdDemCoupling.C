@@ -274,6 +274,13 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
         conservative_ = exchange == "conservative";
         drag.conservative = conservative_;
     }
+    // Benchmarking only (issue 9 §2, bench/skip): the monodisperse skip of the Sauter mean switched off.
+    forcePolydisperse_ = dict_.getOrDefault<Switch>("benchmarkDisableSkips", false);
+    if (forcePolydisperse_)
+    {
+        Info<< "couplingProperties: benchmarkDisableSkips yes: the local Sauter mean is computed even when "
+            << "all particles have one diameter (benchmarking the skip; results agree to round-off)" << endl;
+    }
     try
     {
         // Resuming from a written time: the DEM state written there with it.
@@ -597,7 +604,7 @@ void Foam::cfdDemCoupling::setGasAtParticles
     }
     reduce(rMin, minOp<scalar>());
     reduce(rMax, maxOp<scalar>());
-    const bool polydisperse = rMax > rMin*(1 + 1e-12);
+    const bool polydisperse = forcePolydisperse_ || rMax > rMin*(1 + 1e-12);
     const double* sauter = nullptr;
     if (polydisperse)
     {

@@ -102,6 +102,7 @@ class cfdDemCoupling
     scalar gasViscosity_;
     scalar minVoidFraction_;
     bool conservative_ = false;  // momentumExchange conservative
+    bool forcePolydisperse_ = false;  // benchmarkDisableSkips: Sauter mean also for one diameter
     foamMeshView meshView_;
     std::unique_ptr<denseBed::cfdDem::VoidFractionKernel> kernel_;
     std::unique_ptr<denseBed::liggghts::DemBridge> dem_;
