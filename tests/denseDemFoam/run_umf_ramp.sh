@@ -1,19 +1,27 @@
 #!/usr/bin/env bash
-# U_mf from a velocity ramp in a small pseudo-2D bed of 2.5 mm glass (5 x 1.5 x 15 cm, ~2200 particles,
-# denseDemFoam): the inlet superficial velocity rises as 2 t m/s to 1.4 m/s (1.14 U_mf) at 0.7 s and is
-# then held until 1.5 s. The pressure at the distributor is extrapolated from the mean pressures of the
-# two lowest cell rows (the inlet face value misses the pressure drop over half a cell of bed).
-#  - the time-averaged pressure drop over the hold (t = 0.8 .. 1.5 s) is compared with the bed weight per
-#    area. The issue's target is 2%; measured -6.5% (extrapolated to the distributor) / -12.9% (inlet face):
-#    in this 20-diameter-wide slugging column the floor wall carries 12.7% of the weight (measured with
-#    fix wall/pseudo2d's load output), so the script reports the plateau, fails only beyond 10%, and checks
-#    the momentum balance below instead;
-#  - the vertical momentum balance of the bed over the hold must close within 2%: pressure drop from the
-#    inlet face (the pressure the discrete gas momentum balance uses) + (load on the floor wall + load on
-#    the lid) / area = bed weight per area;
-#  - U_mf, where the packed-bed branch (Ergun form a U + b U^2 fitted below 0.7 of the weight) meets
-#    the plateau, must be within 10% of Ergun's 1.23 m/s (eps_mf = 0.40; the thesis rounds it to 1.25).
-# Writes the (U, dP) series to umf_ramp.csv in the directory given as the second argument, if any.
+# U_mf ramp and pressure-drop plateau (issue #4 Test 3) in a small pseudo-2D bed of 2.5 mm glass
+# (5 x 1.5 x 15 cm, 2185 particles, denseDemFoam): the inlet superficial velocity rises as 2 t m/s to 2.4 m/s
+# (1.95 U_mf) at 1.2 s and is held until 2.4 s. Why this procedure, and the runs behind it: umfRamp/README.md.
+#  - pressure at the distributor: extrapolated from the mean pressures of the two lowest cell rows,
+#    p_d = 1.5 p(2.5 mm) - 0.5 p(7.5 mm). The inlet face value lacks the pressure drop over the lowest half
+#    cell (about 6% of the weight on this 5 mm mesh, 3% on a 2.5 mm one): the particles of the lowest cell
+#    row get only part of their gas support and the floor carries the rest. The extrapolated plateau is the
+#    same on the 5 and 2.5 mm meshes (-6.6% / -7.2% at 1.4 m/s), the face value is not (-13.0% / -10.3%);
+#  - plateau: the pressure drop averaged over t = 1.6 .. 2.4 s, less the two terms of the bed's vertical
+#    momentum balance that are not its weight and that a long average in a tall column would remove: the
+#    bed's momentum change over the window / (duration x area) (the slugging bed's inertia: +-4% of the
+#    weight over this window) and the load of particles thrown against the lid / area. It must be within 2%
+#    of the bed weight per area (buoyancy removed). The floor is not corrected for: near U_mf the gas
+#    bypasses the emulsion through the slugs and the floor carries part of the bed (at 1.4 m/s, 1.14 U_mf,
+#    the plateau is 6.6% low, at 1.9 m/s 3.0%), so the plateau is read at 1.95 U_mf;
+#  - the vertical momentum balance of the bed over the window must close within 2%: inlet-face pressure
+#    drop (the pressure the discrete gas momentum balance uses) + (floor load - lid load) / area = bed weight
+#    per area + momentum change / (duration x area);
+#  - U_mf, where the packed-bed branch (Ergun form a U + b U^2 fitted below 0.7 of the weight on the rising
+#    ramp, U < 1.2 m/s) meets the plateau, must be within 10% of Ergun's 1.228 m/s (eps_mf = 0.40; the
+#    thesis rounds it to 1.25).
+# Prints the measured numbers, with the floor's share of the weight. Writes the (t, U, dP) series to
+# umf_ramp.csv in the directory given as the second argument, if any.
 # Usage: run_umf_ramp.sh <build/bin> [results dir]
 set -euo pipefail
 bin=${1:?usage: run_umf_ramp.sh <bin dir> [results dir]}
@@ -23,31 +31,40 @@ cp -r "$here/umfRamp" "$work/case"
 cd "$work/case"
 blockMesh > log.blockMesh 2>&1
 "$bin/denseDemFoam" > log.denseDemFoam 2>&1 || { tail -20 log.denseDemFoam; echo FAIL; exit 1; }
+t1=1.6; t2=2.4   # averaging window (gas time); the ramp ends at 1.2 s
 mass=$(awk '/^BED /{print $5}' log.liggghts)
-# Mean wall load over the hold: DEM time runs 0.25 s (the settling) ahead of the gas time.
-walls=$(awk '!/^#/ && NF == 3 && $1 >= 0.25 + 0.8 { s += $2 + $3; n++ } END { printf "%.10g", s / n }' wallLoad.dat)
-face=$(awk '!/^#/ && NF >= 2 && $1 >= 0.8 { s += $2 - 1.2 * 9.81 * 0.15; n++ } END { printf "%.10g", s / n }' \
-       postProcessing/inletPressure/0/surfaceFieldValue.dat)
-awk -v mass="$mass" -v walls="$walls" -v face="$face" -v out="$out" '
+# Mean floor and lid loads [N] and the change of the bed's vertical centre-of-mass velocity [m/s] over the
+# window: DEM time runs 0.25 s (the settling) ahead of the gas time.
+walls=$(awk -v t1=$t1 -v t2=$t2 '!/^#/ && NF == 4 && $1 >= 0.25 + t1 - 1e-9 && $1 <= 0.25 + t2 + 1e-9 {
+          f += $2; l += $3; n++; if (!n1) { v1 = $4; n1 = 1 }; v2 = $4 }
+        END { printf "%.10g %.10g %.10g", f / n, l / n, v2 - v1 }' wallLoad.dat)
+face=$(awk -v t1=$t1 -v t2=$t2 '!/^#/ && NF >= 2 && $1 >= t1 - 1e-9 && $1 <= t2 + 1e-9 { s += $2 - 1.2 * 9.81 * 0.15; n++ }
+       END { printf "%.10g", s / n }' postProcessing/inletPressure/0/surfaceFieldValue.dat)
+awk -v mass="$mass" -v walls="$walls" -v face="$face" -v out="$out" -v t1=$t1 -v t2=$t2 '
   !/^#/ && NF >= 21 {
     p1 = 0; p2 = 0; for (k = 2; k <= 11; k++) { p1 += $k; p2 += $(k + 10) }; p1 /= 10; p2 /= 10
-    t = $1; U = t < 0.7 ? 2 * t : 1.4; dp = 1.5 * p1 - 0.5 * p2 - 1.2 * 9.81 * 0.15   # minus the gas head
+    t = $1; U = t < 1.2 ? 2 * t : 2.4; dp = 1.5 * p1 - 0.5 * p2 - 1.2 * 9.81 * 0.15   # minus the gas head
     n++; u[n] = U; p[n] = dp; time[n] = t
-    if (out != "") print U "," dp > (out "/umf_ramp.csv")
+    if (out != "") print t "," U "," dp > (out "/umf_ramp.csv")
   }
   END {
-    W = mass * 9.81 * (1 - 1.2 / 2526) / (0.05 * 0.015)   # bed weight per area, buoyancy removed [Pa]
-    for (i = 1; i <= n; i++) if (time[i] >= 0.8) { s += p[i]; c++ }
-    plateau = s / c
-    # least squares dp = a U + b U^2 over the packed branch (U > 0.05, dp < 0.7 W)
-    for (i = 1; i <= n; i++) if (time[i] < 0.7 && u[i] > 0.05 && p[i] < 0.7 * W) {
+    A = 0.05 * 0.015
+    W = mass * 9.81 * (1 - 1.2 / 2526) / A   # bed weight per area, buoyancy removed [Pa]
+    for (i = 1; i <= n; i++) if (time[i] >= t1 - 1e-9 && time[i] <= t2 + 1e-9) { s += p[i]; c++ }
+    raw = s / c
+    split(walls, w, " "); floorP = w[1] / A; lidP = w[2] / A; dmom = mass * w[3] / (t2 - t1) / A
+    plateau = raw - dmom - lidP
+    # least squares dp = a U + b U^2 over the packed branch (rising ramp, U > 0.05, dp < 0.7 W)
+    for (i = 1; i <= n; i++) if (time[i] < 0.6 && u[i] > 0.05 && p[i] < 0.7 * W) {
       s11 += u[i]^2; s12 += u[i]^3; s22 += u[i]^4; r1 += u[i] * p[i]; r2 += u[i]^2 * p[i] }
     det = s11 * s22 - s12^2; a = (r1 * s22 - r2 * s12) / det; b = (s11 * r2 - s12 * r1) / det
     umf = (-a + sqrt(a^2 + 4 * b * plateau)) / (2 * b)
     ep = (plateau - W) / W; eu = (umf - 1.228) / 1.228
-    wallShare = walls / (0.05 * 0.015); eb = (face + wallShare - W) / W
-    printf "bed weight / area %.2f Pa, plateau %.2f Pa (%+.2f%%); packed branch dP = %.1f U + %.1f U^2; U_mf %.3f m/s (Ergun 1.228, %+.1f%%)\n", W, plateau, 100 * ep, a, b, umf, 100 * eu
-    printf "walls carry %.2f Pa of the weight; inlet-face pressure drop %.2f Pa + wall load = %.2f Pa (%+.2f%% of the weight)\n", wallShare, face, face + wallShare, 100 * eb
-    if (ep > 0.02 || ep < -0.02) printf "NOTE: plateau outside the 2%% target of the issue\n"
-    if (ep > 0.10 || ep < -0.10 || eb > 0.02 || eb < -0.02 || eu > 0.10 || eu < -0.10) { print "FAIL"; exit 1 }
+    eb = (face + floorP - lidP - W - dmom) / W
+    printf "hold at 2.4 m/s (1.95 U_mf), window %.1f-%.1f s: bed weight / area %.2f Pa\n", t1, t2, W
+    printf "pressure drop extrapolated to the distributor %.2f Pa (%+.2f%%), inlet face %.2f Pa (%+.2f%%); bed momentum change %+.2f Pa, lid %.2f Pa, floor %.2f Pa (%.2f%% of the weight)\n", raw, 100 * (raw - W) / W, face, 100 * (face - W) / W, dmom, lidP, floorP, 100 * floorP / W
+    printf "plateau (extrapolated - momentum change - lid) %.2f Pa (%+.2f%% of the weight, limit 2%%)\n", plateau, 100 * ep
+    printf "momentum balance: inlet face + floor - lid - momentum change = %.2f Pa (%+.2f%% of the weight, limit 2%%)\n", face + floorP - lidP - dmom, 100 * eb
+    printf "packed branch dP = %.1f U + %.1f U^2; U_mf %.3f m/s (Ergun 1.228, %+.1f%%, limit 10%%)\n", a, b, umf, 100 * eu
+    if (ep > 0.02 || ep < -0.02 || eb > 0.02 || eb < -0.02 || eu > 0.10 || eu < -0.10) { print "FAIL"; exit 1 }
     print "PASS" }' postProcessing/bottomRows/0/p
