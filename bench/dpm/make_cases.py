@@ -38,6 +38,24 @@ DT_FLOW_DPM = 2e-5                 # tutorial deltaT
 DT_FLOW_DEM = 1e-4
 
 
+
+def p_inlet_function(every):
+    """The function object writing the area-averaged pressure of the inlet patch every `every` steps."""
+    return """    pInlet
+    {
+        type            surfaceFieldValue;
+        libs            ("libfieldFunctionObjects.so");
+        regionType      patch;
+        name            bottom;
+        operation       areaAverage;
+        fields          (p);
+        writeFields     false;
+        log             false;
+        writeControl    timeStep;
+        writeInterval   %d;
+    }
+""" % every
+
 def tutorial():
     for t in (TUT_ALT, TUT):
         if os.path.isdir(t):
@@ -159,20 +177,9 @@ def make_dpm(run, T):
     txt += """
 functions
 {
-    pInlet
-    {
-        type            surfaceFieldValue;
-        libs            ("libfieldFunctionObjects.so");
-        regionType      patch;
-        name            bottom;
-        operation       areaAverage;
-        fields          (p);
-        writeFields     false;
-        log             false;
-        writeControl    timeStep;
-        writeInterval   5;
-    }
-    cloudPositions
+"""
+    txt += p_inlet_function(5)
+    txt += """    cloudPositions
     {
         type            vtkCloud;
         libs            ("liblagrangianFunctionObjects.so");
@@ -230,20 +237,7 @@ timePrecision   6;
 runTimeModifiable false;
 functions
 {{
-    pInlet
-    {{
-        type            surfaceFieldValue;
-        libs            ("libfieldFunctionObjects.so");
-        regionType      patch;
-        name            bottom;
-        operation       areaAverage;
-        fields          (p);
-        writeFields     false;
-        log             false;
-        writeControl    timeStep;
-        writeInterval   {max(1, int(round(1e-4 / dt_flow)))};
-    }}
-}}
+{p_inlet_function(max(1, int(round(1e-4 / dt_flow))))}}}
 """)
     write(os.path.join(d, "system", "fvSchemes"), FOAM % ("dictionary", "fvSchemes") + """
 ddtSchemes      { default Euler; }
