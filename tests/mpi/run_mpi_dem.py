@@ -18,6 +18,9 @@ reconstructPar, the gas (OpenFOAM) and the particles (LIGGGHTS `processors`) cut
   diffused kernel (sigma = d), 2.0 mm spheres below y = 0.03 m and 2.5 mm above, BeetstraPolydisperse drag
   (the local Sauter mean goes back to the particles too):
     gas-y/dem-x
+  conservative: divided, momentumExchange conservative (the drag force frozen over the sub-cycle from the
+  mapped K and v; docs/cfd-dem.md):
+    gas-x/dem-y
   limiter: divided, minVoidFraction 0.6, so that the overfull-cell limiter acts in the bed:
     gas-x/dem-y   in parallel it redistributes inside each processor's cells (not across a processor face),
                   so the fields differ from serial near the cut (reported, not checked); checked: the solids
@@ -41,7 +44,10 @@ create_atoms, which differ between decompositions, gave 6 cm after 20 flow steps
 1e-6 of the field. diffused: 1e-6 m and 1e-4: its Gaussian is cut off at 3 sigma, so a cell whose centre
 sits at the cut-off gets 1.1% weight or none, and the serial run's cell centres (OpenFOAM's, from the
 points) and the parallel run's (the lattice's) differ in the last bit: a flip at one cut-off gave
-2.8e-7 m and 1.9e-5 of Us at 0.02 s in another decomposition (docs/parallel.md).
+2.8e-7 m and 1.9e-5 of Us at 0.02 s in another decomposition (docs/parallel.md). conservative: 1e-8 m
+and 1e-5: the same round-off grows faster along this trajectory (measured 3.3e-12 m at 0.01 s, 4.6e-9 m and
+2.5e-6 of Us at 0.02 s), while its gas and particle impulses agree to 1.5e-14 on 2 ranks
+(denseDemFoam.momentumExchange).
 Prints the measured differences and PASS or FAIL."""
 import math
 import os
@@ -58,7 +64,7 @@ import mpicase  # noqa: E402
 from run_mpi import environment, sh  # noqa: E402  (the MPI environment and the logged run of the TFM/MFM test)
 
 FIELDS = ("alpha", "U", "p", "Ksl", "Us")
-TOLERANCES = {"divided": (1e-8, 1e-6), "diffused-binary": (1e-6, 1e-4)}  # (position [m], field [-])
+TOLERANCES = {"divided": (1e-8, 1e-6), "diffused-binary": (1e-6, 1e-4), "conservative": (1e-8, 1e-5)}  # (position [m], field [-])
 CELL_VOLUME = 0.005 * 0.005 * 0.015
 HEADER = "FoamFile { version 2.0; format ascii; class %s; object %s; }\n"
 
@@ -89,6 +95,8 @@ def make_variant(case, variant):
              "set group all diameter 0.0025 density 2526\n"
              "region lower block INF INF INF 0.03 INF INF units box\n"
              "set region lower diameter 0.002 density 2526\n")
+    elif variant == "conservative":
+        edit(props, "minVoidFraction     0.3;", "minVoidFraction     0.3;\nmomentumExchange    conservative;")
     elif variant == "limiter":
         edit(props, "minVoidFraction     0.3;", "minVoidFraction     0.6;")
         edit(os.path.join(case, "system", "controlDict"), "purgeWrite      0;", "purgeWrite      1;")
@@ -177,6 +185,7 @@ def main():
                 ("divided", "gas-y/dem-x", ("y", "x")), ("divided", "gas-x/dem-x", ("x", "x")),
                 ("divided", "restart", ("x", "y")),
                 ("diffused-binary", "serial", None), ("diffused-binary", "gas-y/dem-x", ("y", "x")),
+                ("conservative", "serial", None), ("conservative", "gas-x/dem-y", ("x", "y")),
                 ("limiter", "serial", None), ("limiter", "gas-x/dem-y", ("x", "y"))]
         cases = {}
         for variant, name, cut in runs:
@@ -277,7 +286,7 @@ def main():
         print("graded mesh, np = 2: %s" % ("stops with the uniform-mesh message" if stopped else "DID NOT STOP as expected"))
         ok &= stopped
 
-        for variant in ("divided", "diffused-binary"):
+        for variant in ("divided", "diffused-binary", "conservative"):
             ptol, ftol = TOLERANCES[variant]
             serial = cases[(variant, "serial")]
             ref = particles(os.path.join(serial, tend, "particles.dump"))
