@@ -4,6 +4,9 @@
 # and denseDemFoam (the 2185-particle bubbling bed of tests/denseDemFoam/restartBubbling), one after the
 # other, RSS sampled every 0.2 s. Not in CI (about 10 CPU-minutes). Results in bench/soak/results/.
 #   bench/soak/run_soak.sh [steps]     (default 10000)
+#   bench/soak/run_soak.sh dem-tutorial [steps]
+#       denseDemFoam only, on the ch5-segregation-dem quick bed (1,100 + 401 particles of 2.5/3.5 mm,
+#       BeetstraPolydisperse, 2.57 m/s, flow step 2e-4 s: 10,000 steps = 2 s of a slugging bed)
 #   bench/soak/run_soak.sh dem-settled [steps]
 #       denseDemFoam only, from a formed bed: the same case run 0.3 s (3000 flow steps: the particles
 #       dropped from the loose lattice have formed a bubbling bed), then the soak resumed from there, so
@@ -13,12 +16,22 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 . "$root/tools/setup/environment.sh"
 mode=all
-[ "${1:-}" = dem-settled ] && { mode=dem-settled; shift; }
+case "${1:-}" in dem-settled|dem-tutorial) mode=$1; shift ;; esac
 steps=${1:-10000}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 res=$here/results
 mkdir -p "$res"
+if [ "$mode" = dem-tutorial ]; then
+  # the quick variant's bed, contact and steps of tutorials/ch5-segregation-dem/Allrun
+  python3 "$root/tutorials/ch2-equipartition/makeCase.py" "$work/dem" --diameters 2.5e-3,3.5e-3 --fractions 0.5,0.5 \
+      --U 2.57 --drag BeetstraPolydisperse --width 0.05 --h0 0.04 --column 0.3 --cells 5,30 \
+      --kn 300 --dem-dt 3.333333333e-5 --flow-dt 2e-4 --end 2 --dump 2 > /dev/null
+  (cd "$work/dem" && blockMesh > /dev/null)
+  python3 "$here/soak.py" "$DENSEBED_BUILD/bin/denseDemFoam" "$work/dem" "$steps" 2e-4 \
+      "$res/rss_denseDemFoam_ch5quick.csv" | tee "$res/soak_dem_ch5quick.txt"
+  exit 0
+fi
 if [ "$mode" = dem-settled ]; then
   cp -r "$root/tests/denseDemFoam/restartBubbling" "$work/dem"
   cd "$work/dem"
