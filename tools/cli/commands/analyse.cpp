@@ -582,10 +582,7 @@ int spectrum(int argc, char** argv) {
     a.rejectUnknown({"time", "column", "from", "detrend", "out", "h5", "plot"});
     requireFiles(cmd, p);
     if (p.files.size() != 1) throw UsageError("denseBed " + cmd + ": expected one CSV file");
-    const std::string detrendWord = a.word("detrend", "mean");
-    if (detrendWord != "none" && detrendWord != "mean" && detrendWord != "linear")
-        throw UsageError("denseBed " + cmd + ": --detrend '" + detrendWord + "': expected none, mean or linear");
-    const q::Detrend detrend = q::parseDetrend(detrendWord);
+    const q::Detrend detrend = q::parseDetrend(a.word("detrend", "mean"));  // names the valid words
     // A CSV table, or an HDF5 series written by --h5.
     const std::string& in = p.files[0];
     an::output::CsvTable table;

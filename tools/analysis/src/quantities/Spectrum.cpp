@@ -14,7 +14,7 @@ Detrend parseDetrend(const std::string& word) {
     if (word == "none") return Detrend::None;
     if (word == "mean") return Detrend::Mean;
     if (word == "linear") return Detrend::Linear;
-    throw AnalysisError("spectrum: --detrend '" + word + "': expected none, mean or linear");
+    throw AnalysisError("--detrend '" + word + "': expected none, mean or linear");
 }
 
 const char* detrendName(Detrend d) {
