@@ -42,6 +42,7 @@ const dimensionedScalar rhoGas("rhoGas", dimDensity, coupling.gasDensity());
 const dimensionedScalar nuGas("nuGas", dimViscosity, coupling.gasViscosity()/coupling.gasDensity());
 
 #include "mapParticles.H"
+alpha.oldTime();  // keep the old-time void fraction from here on (d(eps)/dt in the gas equations)
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
 surfaceScalarField alphaPhi("alphaPhi", alphaf*phi);
 

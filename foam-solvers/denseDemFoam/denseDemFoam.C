@@ -63,7 +63,11 @@ int main(int argc, char *argv[])
         coupling.evolveDem();
 
         // Particles -> cells: void fraction, Ksl, Us at the new particle state.
-        alpha.storeOldTime();
+        // The void fraction of the last flow step becomes the old-time value before the mapping overwrites
+        // it (oldTime() stores it and marks this time index stored; an explicit storeOldTime() does not
+        // mark it, so the mapping's correctBoundaryConditions() then stored the new alpha as the old one and
+        // d(eps)/dt vanished from the gas equations).
+        alpha.oldTime();
         #include "mapParticles.H"
         alphaf = fvc::interpolate(alpha);
         alphaPhi = alphaf*phi;
