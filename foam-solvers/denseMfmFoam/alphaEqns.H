@@ -4,8 +4,9 @@
 // an explicit MULES step per species bounded to [0, eps_max], then the
 // implicit solids-pressure correction with
 //     Gamma_i = alpha_s,f R_i,f P'_f,   P' = sum_k w_k dP/d alpha_k,
-// R_i the face response of phi_i to the normal-stress force x_j grad P on
-// all species (facePartialElimination.H), and the change of P taken at the
+// R_i the face response of phi_i to the normal-stress force shared as y_j on
+// all species (y_j: the stiffness shares of x_j grad p_s + w_j grad P_f,
+// updateClosures.H; facePartialElimination.H), and the change of P taken at the
 // cell's composition (w_k = alpha_k/alpha_s), delta P = P' delta alpha_i/w_i.
 // For N identical species every Gamma_i is the same, so they stay
 // proportional; for N = 1 it is denseTfmFoam's Gamma.  Limited so that no cell

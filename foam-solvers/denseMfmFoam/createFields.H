@@ -205,6 +205,9 @@ PtrList<volScalarField> thermalForce(nSpecies);   // t_i [Pa], force t_i grad ln
 PtrList<volScalarField> speciesTheta(nSpecies);   // theta_i/m_i [m2/s2] (written)
 PtrList<volVectorField> segregationForce(nSpecies); // G_i = Pi^ex_i - x_i sum_j Pi^ex_j [N/m3]
 PtrList<volScalarField> idealPressure(nSpecies);   // n_i theta [Pa]: its gradient acts on the faces
+PtrList<volScalarField> massFraction(nSpecies);    // w_i = alpha_i rho_i/sum_k alpha_k rho_k
+PtrList<volScalarField> stressShareCell(nSpecies); // share of the normal-stress stiffness (implicit correction)
+PtrList<volScalarField> frictionShare(nSpecies);   // share of grad(P_f): w_i (default) or x_i
 forAll(speciesNames, i)
 {
     const word& s = speciesNames[i];
@@ -216,6 +219,9 @@ forAll(speciesNames, i)
     thermalForce.set(i, derivedField("thermalForce." + s, dimPressure, false));
     speciesTheta.set(i, derivedField("Theta." + s, dimVelocity*dimVelocity, true));
     idealPressure.set(i, derivedField("pIdeal." + s, dimPressure, false));
+    massFraction.set(i, derivedField("w." + s, dimless, false));
+    frictionShare.set(i, derivedField("shareFriction." + s, dimless, false));
+    stressShareCell.set(i, derivedField("y." + s, dimless, false));
     segregationForce.set
     (
         i,
@@ -244,9 +250,12 @@ for (label i = 0; i < nSpecies; ++i)
 
 autoPtr<volScalarField> PsPtr(derivedField("Ps.solids", dimPressure, true));
 volScalarField& Ps = *PsPtr;
-// p_s + P_f - sum_i n_i theta: the excess normal stress, shared as x_i on the faces
+// p_s + P_f - sum_i n_i theta: the excess normal stress (its kinetic part shared as x_i on the faces)
 autoPtr<volScalarField> PexPtr(derivedField("Pex.solids", dimPressure, false));
 volScalarField& Pex = *PexPtr;   // p_s + P_f
+// P_f: the frictional normal stress, shared by mass fraction (docs/mfm.md)
+autoPtr<volScalarField> PfPtr(derivedField("Pf.solids", dimPressure, false));
+volScalarField& Pfric = *PfPtr;
 autoPtr<volScalarField> muSPtr(derivedField("mu.solids", dimDynamicViscosity, false));
 volScalarField& muS = *muSPtr;
 autoPtr<volScalarField> lambdaSPtr(derivedField("lambda.solids", dimDynamicViscosity, false));

@@ -75,9 +75,9 @@ private:
     scalar thetaMin_;
     scalar thetaMax_;             // cap of Theta [J]: thetaMax [m2/s2] x the lightest particle mass
     scalar velocityLimit_;        // a species or gas speed above this stops the run [m/s]
-    scalar traceAlpha_;           // below this a species takes the mixture velocity of its cell
 
     autoPtr<densePhase::frictionalPressure> friction_;
+    bool frictionByMass_;         // P_f shared by mass fraction (default) or by number fraction
 
     mutable denseFoamModels::closureLimiter alphaLimiter_;
 
@@ -272,9 +272,22 @@ public:
             thetaMax_ = readPositive<scalar>(dict_, "thetaMax", 100.0)*mMin;
         }
         velocityLimit_ = readPositive<scalar>(dict_, "velocityLimit", 100.0);
-        traceAlpha_ = dict_.getOrDefault<scalar>("traceAlpha", 1e-5);
 
         friction_.reset(new densePhase::frictionalPressure(dict_, "mfmProperties", maxPacking_));
+        // Share of the frictional normal stress among the species (docs/mfm.md): massFraction, as
+        // every mixture stress outside the thermodynamic force in the diffusion force of
+        // mfm-closures.md (6.3), so that it drives no relative motion; numberFraction, the share of
+        // the kinetic pressure, was the earlier choice (it drives the small particles up a packed bed).
+        {
+            const word share = dict_.getOrDefault<word>("frictionalStressShare", "massFraction");
+            if (share != "massFraction" && share != "numberFraction")
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "mfmProperties: frictionalStressShare " << share
+                    << " is unknown; valid values: massFraction, numberFraction" << exit(FatalIOError);
+            }
+            frictionByMass_ = share == "massFraction";
+        }
         if (friction_->viscous())
         {
             FatalIOErrorInFunction(dict_)
@@ -298,7 +311,8 @@ public:
             << maxPacking_ << ", restitution " << restitution_
             << ", sonineDiffusion " << options_.sonineDiffusion << nl
             << "    gas rho = " << rhoG_ << " kg/m3, mu = " << muG_ << " Pa s" << nl
-            << "    frictionalPressure " << friction_->name() << nl << endl;
+            << "    frictionalPressure " << friction_->name() << ", shared by "
+            << (frictionByMass_ ? "mass fraction" : "number fraction") << nl << endl;
     }
 
 
@@ -317,9 +331,9 @@ public:
         scalar thetaMin() const { return thetaMin_; }
         scalar thetaMax() const { return thetaMax_; }
         scalar velocityLimit() const { return velocityLimit_; }
-        scalar traceAlpha() const { return traceAlpha_; }
         bool compositionDependentPacking() const { return packing_ != packingModel::fixed; }
         const densePhase::frictionalPressure& friction() const { return *friction_; }
+        bool frictionByMass() const { return frictionByMass_; }
         const denseFoamModels::closureLimiter& limiter() const { return alphaLimiter_; }
 
 

@@ -6,7 +6,8 @@
 //     A_g phi_g - sum_i beta_i phi_i             = X_g - alphaW_g snGrad(p)|Sf|
 //     X_i = A_i flux(H_i/A_i) + alpha_i rho_i ddtCorr_i + alphaW_i rho_i g.Sf
 //     (ddtCorr: densePhase::faceDdtCorr, src/densePhaseSystem/faceDdtCorr.H)
-//           - snGrad(n_i theta)|Sf| - x_i,f snGrad(p_s + P_f - n theta)|Sf|
+//           - snGrad(n_i theta)|Sf| - x_i,f snGrad(p_s - n theta)|Sf| - w_i,f snGrad(P_f)|Sf|
+//           (w_i the mass fraction, or x_i with frictionalStressShare numberFraction)
 //           (one species: - snGrad(p_s + P_f)|Sf|, the TFM's term)
 //     X_g = A_g flux(H_g/A_g) + alpha_g rho_g ddtCorr_g + alphaW_g rho_g g.Sf
 // giving phi_k = phiStar_k - D_k snGrad(p)|Sf| and the pressure equation
@@ -37,7 +38,10 @@
     alphaWs.set(nSpecies, new surfaceScalarField("alphaW.gas", alphaWG));
 
     const surfaceScalarField snGradPsSf(fvc::snGrad(Ps)*mesh.magSf());
-    const surfaceScalarField snGradPexSf(fvc::snGrad(Pex)*mesh.magSf());
+    // The excess kinetic stress is shared by number fraction (G_i completes it to Pi_i), the
+    // frictional stress by mass fraction (docs/mfm.md: an x_i share of P_f drove segregation).
+    const surfaceScalarField snGradPexSf(fvc::snGrad(Pex - Pfric)*mesh.magSf());
+    const surfaceScalarField snGradPfSf(fvc::snGrad(Pfric)*mesh.magSf());
     PtrList<volScalarField> As(M);
     for (label i = 0; i < nSpecies; ++i)
     {
@@ -58,6 +62,7 @@
                   ? tmp<surfaceScalarField>(snGradPsSf)
                   : fvc::snGrad(idealPressure[i])*mesh.magSf()
                   + fvc::interpolate(numberFraction[i])*snGradPexSf
+                  + fvc::interpolate(frictionShare[i])*snGradPfSf
                 )
             )
         );
@@ -108,11 +113,12 @@
         }
     }
 
-    // The solids normal stress acts on the species as x_i grad P: Y_i = x_i,f.
+    // The solids normal stress acts on the species as x_i grad(p_s) + w_i grad(P_f): its
+    // stiffness is shared as Y_i = y_i,f (updateClosures.H).
     PtrList<surfaceScalarField> stressShare(M);
     for (label i = 0; i < nSpecies; ++i)
     {
-        stressShare.set(i, new surfaceScalarField("Y." + speciesNames[i], fvc::interpolate(numberFraction[i])));
+        stressShare.set(i, new surfaceScalarField("Y." + speciesNames[i], fvc::interpolate(stressShareCell[i])));
     }
     if (nSpecies == 1)
     {
@@ -212,23 +218,9 @@
     }
 
     scalar maxUs = 0;
-    label nTrace = 0;
     for (label i = 0; i < nSpecies; ++i)
     {
         Us[i] = fvc::reconstruct(phis[i]);
-        // A species with (almost) nothing in a cell takes the mixture velocity
-        // there (trace cells: docs/mfm.md).
-        if (nSpecies > 1)
-        {
-            forAll(Us[i], c)
-            {
-                if (alphas[i][c] < models.traceAlpha())
-                {
-                    Us[i][c] = Umix[c];
-                    ++nTrace;
-                }
-            }
-        }
         Us[i].correctBoundaryConditions();
         maxUs = max(maxUs, gMax(mag(Us[i])().primitiveField()));
     }

@@ -10,7 +10,10 @@
 //          = grad(n_i theta) + x_i grad(p_s - n theta) + G_i,
 //     G_i = Pi^ex_i - x_i sum_j Pi^ex_j,  Pi^ex_i = Pi_i - grad(n_i theta)
 // (sum_i G_i = 0; G = 0 exactly for N = 1), x_i = n_i/n.  The ideal part
-// grad(n_i theta) and x_i grad(p_s - n theta + P_f) act on the faces
+// grad(n_i theta) and x_i grad(p_s - n theta) act on the faces, and so does
+// the frictional stress, as w_i grad P_f (w_i the mass fraction: a mixture
+// stress outside Pi drives no relative motion, mfm-closures.md (6.3); the
+// number fraction pushed the small particles up a bed at rest, docs/mfm.md)
 // (pEqn.H), so that the packing is held by the implicit correction and the
 // ideal (osmotic) force meets the face inertia: as a cell force, theta
 // grad n_i on a species absent from the cell but present next to it had
@@ -60,10 +63,18 @@
             scalar Pf = 0, dPf = 0;
             models.friction().evaluate(total, epsMax, Pf, dPf);
 
-            scalar closureTotal = 0;
+            scalar closureTotal = 0, closureMass = 0;
             for (label i = 0; i < nSpecies; ++i)
             {
                 closureTotal += epsC[i];
+                closureMass += epsC[i]*models.density(i);
+            }
+            Pfric[c] = Pf;
+            for (label i = 0; i < nSpecies; ++i)
+            {
+                // An empty cell gives no species a share (as x_i below).
+                massFraction[i][c] =
+                    closureMass > 0 ? epsC[i]*models.density(i)/closureMass : (nSpecies == 1 ? 1.0 : 0.0);
             }
 
             if (closureTotal > models.residualAlphaKtgf())
@@ -119,6 +130,25 @@
                         friction[i*nSpecies + j][c] = res.friction(i, j);
                     }
                 }
+                for (label i = 0; i < nSpecies; ++i)
+                {
+                    frictionShare[i][c] = models.frictionByMass() ? massFraction[i][c] : numberFraction[i][c];
+                }
+                // Stiffness shares of the normal stress x_i grad(p_s) + w_i grad(P_f):
+                // y_i = (x_i p_s' + w_i P_f')/(p_s' + P_f'), p_s' = sum_k (eps_k/eps) dp_s/d eps_k.
+                scalar pKin = 0;
+                for (label k = 0; k < nSpecies; ++k)
+                {
+                    pKin += epsC[k]/closureTotal*(dPdAlpha[k][c] - dPf);
+                }
+                for (label i = 0; i < nSpecies; ++i)
+                {
+                    const scalar stiff = pKin + dPf;
+                    stressShareCell[i][c] =
+                        stiff > 0
+                      ? (numberFraction[i][c]*pKin + frictionShare[i][c]*dPf)/stiff
+                      : numberFraction[i][c];
+                }
             }
             else
             {
@@ -146,6 +176,8 @@
                     muI[i][c] = lambdaI[i][c] = thermalForce[i][c] = 0;
                     speciesTheta[i][c] = Theta[c]/models.particleMass(i);
                     dPdAlpha[i][c] = dPf;
+                    frictionShare[i][c] = models.frictionByMass() ? massFraction[i][c] : numberFraction[i][c];
+                    stressShareCell[i][c] = dPf > 0 ? frictionShare[i][c] : numberFraction[i][c];
                     for (label j = i + 1; j < nSpecies; ++j)
                     {
                         friction[i*nSpecies + j][c] = 0;
@@ -165,11 +197,12 @@
 
     auto fix = [](volScalarField& f) { f.correctBoundaryConditions(); };
     fix(Ps); fix(Pex); fix(muS); fix(lambdaS); fix(kappaS); fix(psByTheta);
-    fix(gamma0ByTheta); fix(gamma1ByTheta); fix(betaByMass); fix(maxPackingField);
+    fix(gamma0ByTheta); fix(gamma1ByTheta); fix(betaByMass); fix(maxPackingField); fix(Pfric);
     for (label i = 0; i < nSpecies; ++i)
     {
         fix(betas[i]); fix(muI[i]); fix(lambdaI[i]); fix(numberFraction[i]);
         fix(dPdAlpha[i]); fix(thermalForce[i]); fix(speciesTheta[i]); fix(idealPressure[i]);
+        fix(massFraction[i]); fix(stressShareCell[i]); fix(frictionShare[i]);
         segregationForce[i].correctBoundaryConditions();
         for (label j = i + 1; j < nSpecies; ++j)
         {

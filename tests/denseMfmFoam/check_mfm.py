@@ -12,6 +12,18 @@ directory and check the written fields.  Usage: check_mfm.py <bin dir> <test>, t
                 latestTime, 17-digit fields): every field within 1e-13 of its largest value
   maxPacking    composition-dependent eps_max (shifted Brouwers, monodisperseValue 0.60): 2.5 mm below,
                 1.5 mm above, one step: eps_max = 0.60 (1e-12) in every one-species cell, above it in mixed cells
+  traceSpecies  the ch2 quick bed (tutorials/ch2-mfm-binary/makeCase.py, 15 x 40, 1.2 m/s, the number-fraction
+                share of P_f of the recorded event), 0.4 s: trace 1.5 mm particles in dilute freeboard wall cells
+                above cells rich in them (issue 6).  With the partial stress as div(tau_i) and face-interpolated
+                mu_i (before UEqns.H applied each cell's share of the mixture stress) the run stopped at
+                0.2937 s at 106.6 m/s.  Checks: every species speed of every step below 3 m/s, and that
+                the situation arose (at a written time, a wall cell with alpha_small < 1e-5 and alpha_s below
+                residualAlphaKtgf = 1e-4, above or below a KTGF cell, alpha_s > 1e-4, with 10x its 1.5 mm)
+  staticSegregation  a 50/50 1.5/2.5 mm bed at alpha 0.55 in a closed column with no gas flow, 1 s (10,000 steps):
+                a packed bed at rest must not segregate.  With the frictional stress shared by mass fraction
+                (the default) |s| < 0.01; the number-fraction share (frictionalStressShare numberFraction, the
+                earlier choice) is run too and must give s > 0.5 (measured 0.977: the small particles were pushed
+                up by (x_i - w_i) grad P_f), so that the check can fail
 Prints PASS or FAIL."""
 import math
 import os
@@ -215,10 +227,62 @@ def test_restart(bindir, work):
     return ok
 
 
+def test_trace_species(bindir, work):
+    case = os.path.join(work, "ch2")
+    make_ch2 = os.path.join(HERE, "..", "..", "tutorials", "ch2-mfm-binary", "makeCase.py")
+    # The number-fraction share of P_f: the flow in which the event was recorded (with the mass-fraction
+    # share the small particles rise more slowly and reach the freeboard wall cells later).
+    subprocess.run([sys.executable, make_ch2, case, "--nx", "15", "--ny", "40", "--endTime", "0.4", "--write", "0.1",
+                    "--frictionShare", "numberFraction"],
+                   check=True, stdout=subprocess.DEVNULL)
+    cd = os.path.join(case, "system", "controlDict")
+    s = open(cd).read().replace("writeFormat     binary;", "writeFormat     ascii;")
+    open(cd, "w").write(s)
+    log = run(case, "denseMfmFoam", bindir)
+    speeds = log_values(log, "max|U.species| ")
+    gas = log_values(log, "max|U.gas| ")
+    nx = 15
+    found = []
+    for t in ("0.1", "0.2", "0.3", "0.4"):
+        small = read_internal(f"{case}/{t}/alpha.small")
+        total = read_internal(f"{case}/{t}/alpha.solids")
+        for c in range(len(small)):
+            if c % nx not in (0, nx - 1) or not (small[c] < 1e-5 and total[c] < 1e-4):
+                continue
+            for nb in (c - nx, c + nx):
+                if 0 <= nb < len(small) and total[nb] > 1e-4 and small[nb] > 10 * small[c]:
+                    found.append((t, c, small[c], total[c], nb, small[nb], total[nb]))
+    print("%d steps: largest species speed %.4g m/s (limit 3), largest gas speed %.4g m/s"
+          % (len(speeds), max(speeds), max(gas)))
+    print("%d wall cells with a trace of 1.5 mm (alpha < 1e-5, no KTGF) next to a KTGF cell richer in it; e.g. %s"
+          % (len(found), "t %s cell %d alpha_small %.3g alpha_s %.3g, neighbour %d alpha_small %.3g alpha_s %.3g"
+             % found[0] if found else "none"))
+    return len(speeds) >= 1000 and max(speeds) < 3.0 and len(found) > 0
+
+
+def test_static_segregation(bindir, work):
+    result = {}
+    for share in ("massFraction", "numberFraction"):
+        case = os.path.join(work, share)
+        make_case(case, [("small", 1.5e-3, RHO, 0.275), ("large", 2.5e-3, RHO, 0.275)], bed=(0.0, 0.10),
+                  closed=True, end_time=1.0, adjust=False, extra="frictionalStressShare %s;\n" % share)
+        log = run(case, "denseMfmFoam", bindir)
+        rows = [l.split() for l in open(os.path.join(case, "postProcessing/denseMfmFoam/0/bedSeries.dat"))
+                if not l.startswith("#")]
+        speeds = log_values(log, "max|U.species| ")
+        result[share] = float(rows[-1][4])
+        print("%-14s %d steps: at t = %s <h> small %s m, large %s m, s = %.4g; species speed at the end %.3g m/s"
+              % (share, len(speeds), rows[-1][0], rows[-1][1], rows[-1][2], result[share], speeds[-1]))
+    print("|s| (massFraction) %.3g (limit 0.01); s (numberFraction) %.3g (must exceed 0.5)"
+          % (abs(result["massFraction"]), result["numberFraction"]))
+    return abs(result["massFraction"]) < 0.01 and result["numberFraction"] > 0.5
+
+
 def main():
     bindir, test = sys.argv[1], sys.argv[2]
     tests = {"conservation": test_conservation, "identical": test_identical, "tfm": test_tfm,
-             "maxPacking": test_max_packing, "restart": test_restart}
+             "maxPacking": test_max_packing, "restart": test_restart, "traceSpecies": test_trace_species,
+             "staticSegregation": test_static_segregation}
     work = tempfile.mkdtemp(prefix="mfm-")
     try:
         ok = tests[test](bindir, work)

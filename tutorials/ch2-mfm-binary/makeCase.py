@@ -30,6 +30,8 @@ p.add_argument("--residualAlphaKtgf", type=float, default=1e-4,
                help="no particle interaction below this solids fraction (thesis 0.01%%)")
 p.add_argument("--friction", choices=["JohnsonJackson", "none"], default="JohnsonJackson",
                help="frictional normal stress (the thesis has none; see README)")
+p.add_argument("--frictionShare", choices=["massFraction", "numberFraction"], default="massFraction",
+               help="share of the frictional normal stress among the species (docs/mfm.md)")
 a = p.parse_args()
 
 species = [(s.split(":")[0], float(s.split(":")[1])) for s in a.species.split(",")]
@@ -103,9 +105,10 @@ gas { density 1.2; viscosity 1.8e-5; }
 // pressure cannot hold a bed near U_mf, and the total solids fraction then passes eps_max (README).
 frictionalPressure  %s;
 JohnsonJacksonCoeffs { Fr 0.05; eta 2; p 5; alphaMinFriction 0.50; }
+frictionalStressShare %s;
 // thesis: no particle-particle interaction below 0.01%% solids (L2867-2877)
 residualAlphaKtgf   %.12g;
-""" % (a.epsMax, a.e, a.friction, a.residualAlphaKtgf))
+""" % (a.epsMax, a.e, a.friction, a.frictionShare, a.residualAlphaKtgf))
 write("system/controlDict", header("dictionary", "controlDict") + """application     denseMfmFoam;
 startFrom       latestTime;
 startTime       0;
