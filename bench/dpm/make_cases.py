@@ -245,8 +245,8 @@ gradSchemes     { default Gauss linear; }
 divSchemes
 {
     default         none;
-    div(alphaPhi,U) Gauss linearUpwindV unlimited;
-    div(((alpha*nuGas)*dev2(T(grad(U))))) Gauss linear;
+    div(alphaRhoPhi,U) Gauss linearUpwindV unlimited;
+    div(((alpha*muGas)*dev2(T(grad(U))))) Gauss linear;
 }
 laplacianSchemes { default Gauss linear corrected; }
 interpolationSchemes { default linear; }

@@ -6,7 +6,8 @@ Description
     CFD-DEM solver for dense gas-fluidized beds (Olaofe 2013, models.md §2):
     volume-averaged gas continuity and momentum in the "model A" form
     (-eps grad p on the gas, -V_p grad p on each particle), laminar,
-    constant gas density, PIMPLE; LIGGGHTS runs in the same process with
+    constant gas density or the thesis' isothermal ideal gas (equationOfState
+    in couplingProperties), PIMPLE; LIGGGHTS runs in the same process with
     denseBed's styles and sub-cycles the DEM each flow step. The drag law,
     void-fraction kernel and LIGGGHTS script are selected by name in
     constant/couplingProperties. Serial, or MPI-parallel with -parallel:
@@ -59,7 +60,7 @@ int main(int argc, char *argv[])
 
         // DEM: the gas at the particles (frozen over the sub-cycle), then the sub-cycle.
         const volVectorField gradP(fvc::grad(p));
-        coupling.setGasAtParticles(U, alpha, gradP);
+        coupling.setGasAtParticles(U, alpha, gradP, rho);
         coupling.evolveDem();
 
         // Particles -> cells: void fraction, Ksl, Us at the new particle state.
@@ -70,7 +71,7 @@ int main(int argc, char *argv[])
         alpha.oldTime();
         #include "mapParticles.H"
         alphaf = fvc::interpolate(alpha);
-        alphaPhi = alphaf*phi;
+        alphaRhoPhi = alphaf*fvc::interpolate(rho)*phi;
 
         const auto gasStart = std::chrono::steady_clock::now();
         while (pimple.loop())

@@ -219,9 +219,9 @@ void DemBridge::addDrag(const DragSettings& s) {
     drag_ = static_cast<LAMMPS_NS::FixDragDense*>(lmp_->modify->fix[index]);
 }
 
-DemBridge::GasArrays DemBridge::gasAtParticles(bool sauter) {
-    const auto a = drag_->atomGasField(sauter);
-    return {a.velocity, a.pressureGradient, a.voidFraction, a.sauterDiameter};
+DemBridge::GasArrays DemBridge::gasAtParticles(bool sauter, bool density) {
+    const auto a = drag_->atomGasField(sauter, density);
+    return {a.velocity, a.pressureGradient, a.voidFraction, a.sauterDiameter, a.gasDensity};
 }
 
 MPI_Comm DemBridge::comm() const { return lmp_->world; }

@@ -78,14 +78,16 @@ public:
 
     // What the drag fix reads from the next evolve() on: per-atom arrays of the local particles, in local
     // order, to be filled now (vectors [n][3], scalars [n]); the values move with their particle when the
-    // DEM migrates it to another rank inside the sub-cycle. sauterDiameter is read only if `sauter`.
+    // DEM migrates it to another rank inside the sub-cycle. sauterDiameter is read only if `sauter`,
+    // gasDensity only if `density` (a compressible gas; otherwise the drag's constant gasDensity).
     struct GasArrays {
         double* velocity;
         double* pressureGradient;
         double* voidFraction;
         double* sauterDiameter;
+        double* gasDensity;
     };
-    GasArrays gasAtParticles(bool sauter);
+    GasArrays gasAtParticles(bool sauter, bool density = false);
 
     MPI_Comm comm() const;
     int rank() const;

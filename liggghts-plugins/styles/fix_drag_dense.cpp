@@ -96,6 +96,7 @@ FixDragDense::~FixDragDense() {
     memory->destroy(gasPressureGradient_);
     memory->destroy(gasVoidFraction_);
     memory->destroy(gasSauter_);
+    memory->destroy(gasDensityAtom_);
     memory->destroy(frozenDrag_);
 }
 
@@ -289,6 +290,7 @@ void FixDragDense::grow_arrays(int nmax) {
     memory->grow(gasPressureGradient_, nmax, 3, "drag/dense:gasPressureGradient");
     memory->grow(gasVoidFraction_, nmax, "drag/dense:gasVoidFraction");
     memory->grow(gasSauter_, nmax, "drag/dense:gasSauter");
+    memory->grow(gasDensityAtom_, nmax, "drag/dense:gasDensity");
     memory->grow(frozenDrag_, nmax, 4, "drag/dense:frozenDrag");
     const double unset = std::numeric_limits<double>::quiet_NaN();
     for (int i = capacity_; i < nmax; ++i) {
@@ -297,6 +299,7 @@ void FixDragDense::grow_arrays(int nmax) {
         for (int c = 0; c < 3; ++c) gasVelocity_[i][c] = gasPressureGradient_[i][c] = 0.0;
         gasVoidFraction_[i] = unset;
         gasSauter_[i] = 0.0;
+        gasDensityAtom_[i] = unset;
         for (int c = 0; c < 4; ++c) frozenDrag_[i][c] = 0.0;
     }
     capacity_ = nmax;
@@ -313,10 +316,11 @@ void FixDragDense::copy_arrays(int i, int j, int /*delflag*/) {
     dragCoefficient_[j] = dragCoefficient_[i];
     gasVoidFraction_[j] = gasVoidFraction_[i];
     gasSauter_[j] = gasSauter_[i];
+    gasDensityAtom_[j] = gasDensityAtom_[i];
 }
 
 namespace {
-constexpr int exchangeWidth = 16;  // drag force 3, K 1, u_g 3, grad p 3, eps_g 1, <d> 1, frozen drag 4
+constexpr int exchangeWidth = 17;  // drag force 3, K 1, u_g 3, grad p 3, eps_g 1, <d> 1, rho_g 1, frozen drag 4
 }
 
 int FixDragDense::pack_exchange(int i, double* buf) {
@@ -327,6 +331,7 @@ int FixDragDense::pack_exchange(int i, double* buf) {
     for (int c = 0; c < 3; ++c) buf[m++] = gasPressureGradient_[i][c];
     buf[m++] = gasVoidFraction_[i];
     buf[m++] = gasSauter_[i];
+    buf[m++] = gasDensityAtom_[i];
     for (int c = 0; c < 4; ++c) buf[m++] = frozenDrag_[i][c];
     return m;
 }
@@ -340,6 +345,7 @@ int FixDragDense::unpack_exchange(int nlocal, double* buf) {
     for (int c = 0; c < 3; ++c) gasPressureGradient_[nlocal][c] = buf[m++];
     gasVoidFraction_[nlocal] = buf[m++];
     gasSauter_[nlocal] = buf[m++];
+    gasDensityAtom_[nlocal] = buf[m++];
     for (int c = 0; c < 4; ++c) frozenDrag_[nlocal][c] = buf[m++];
     return m;
 }
@@ -387,13 +393,15 @@ FixDragDense::ExchangeSummary FixDragDense::exchangeSummary() {
 
 double FixDragDense::memory_usage() { return static_cast<double>(exchangeWidth) * sizeof(double) * capacity_; }
 
-FixDragDense::AtomGas FixDragDense::atomGasField(bool sauter) {
+FixDragDense::AtomGas FixDragDense::atomGasField(bool sauter, bool density) {
     if (atom->nmax > capacity_) grow_arrays(atom->nmax);
     provider_ = &atomGas_;
     atomSauter_ = sauter;
+    atomDensity_ = density;
     filledAtoms_ = static_cast<double>(atom->natoms);
     const int n = atom->nlocal;
-    return {n ? gasVelocity_[0] : nullptr, n ? gasPressureGradient_[0] : nullptr, gasVoidFraction_, gasSauter_};
+    return {n ? gasVelocity_[0] : nullptr, n ? gasPressureGradient_[0] : nullptr, gasVoidFraction_, gasSauter_,
+            gasDensityAtom_};
 }
 
 cfd::GasFieldView FixDragDense::AtomGasProvider::fields(const cfd::ParticleView& particles) {
@@ -418,7 +426,8 @@ cfd::GasFieldView FixDragDense::AtomGasProvider::fields(const cfd::ParticleView&
     if (f.atomSauter_) v.sauterDiameter = {f.gasSauter_, 1};
     gasDensity_ = u.gasDensity();
     gasViscosity_ = u.gasViscosity();
-    v.gasDensity = {&gasDensity_, 0};
+    if (f.atomDensity_) v.gasDensity = {f.gasDensityAtom_, 1};
+    else v.gasDensity = {&gasDensity_, 0};
     v.gasViscosity = {&gasViscosity_, 0};
     return v;
 }

@@ -33,7 +33,7 @@
 // one froze.
 //
 // Coupled runs (denseDemFoam): atomGasField() switches the fix to per-atom gas values (u_g, grad p, eps_g,
-// <d>) that the coupling fills for the local atoms before each sub-cycle. They are atom properties: they
+// <d>, and rho_g for a compressible gas) that the coupling fills for the local atoms before each sub-cycle. They are atom properties: they
 // move with their atom when LIGGGHTS sorts the atoms or migrates them to another rank inside the
 // sub-cycle (copy_arrays, pack_exchange / unpack_exchange), so a parallel run needs no re-send; so does the
 // frozen drag of exchange conservative.
@@ -69,16 +69,18 @@ public:
     int maxsize_restart() override;
 
     // The per-atom gas values of the local atoms, to be filled now ([nlocal][3] packed vectors, [nlocal]
-    // scalars); serves them to the drag from the next run on (with gasDensity/gasViscosity of the
-    // keywords), and the local Sauter mean only if `sauter`. The pointers are valid until the next run.
+    // scalars); serves them to the drag from the next run on (with gasViscosity of the keywords), the
+    // local Sauter mean only if `sauter`, and the local gas density only if `density` (otherwise
+    // gasDensity of the keywords). The pointers are valid until the next run.
     // An atom created or deleted before the next fill is an error of the next force evaluation.
     struct AtomGas {
         double* velocity;
         double* pressureGradient;
         double* voidFraction;
         double* sauterDiameter;
+        double* gasDensity;
     };
-    AtomGas atomGasField(bool sauter);
+    AtomGas atomGasField(bool sauter, bool density = false);
 
     // The coupling layer's gas fields (not owned; it must outlive the fix or be reset). nullptr goes
     // back to the uniform field of the keywords.
@@ -137,10 +139,11 @@ private:
     double** gasPressureGradient_ = nullptr;
     double* gasVoidFraction_ = nullptr;  // NaN: not filled
     double* gasSauter_ = nullptr;
+    double* gasDensityAtom_ = nullptr;   // rho_g at the atom (compressible gas)
     double** frozenDrag_ = nullptr;      // [nmax][4]: frozen drag of this run [N], 1 frozen / 0 semiImplicit
     int capacity_ = 0;
     AtomGasProvider atomGas_{*this};
-    bool atomSauter_ = false;
+    bool atomSauter_ = false, atomDensity_ = false;
     double filledAtoms_ = -1.0;  // atom->natoms at the last fill
 
     double localTotal_[3] = {0.0, 0.0, 0.0};

@@ -11,7 +11,10 @@ add_test(NAME denseDemFoam.packedBedBinarySauter
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_packed_bed_binary.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --against-plain 0.2)
 add_test(NAME denseDemFoam.packedBedBinaryBeetstra
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_packed_bed_binary.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} BeetstraPolydisperse 0.2 1.0)
-set_tests_properties(denseDemFoam.singleParticleSettling denseDemFoam.packedBedErgun
+# The thesis' ideal gas (equationOfState idealGas): packed bed at 5000 Pa, rho_g up 19% across the bed.
+add_test(NAME denseDemFoam.packedBedIdealGas
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_packed_bed_ideal_gas.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 8 5000)
+set_tests_properties(denseDemFoam.singleParticleSettling denseDemFoam.packedBedErgun denseDemFoam.packedBedIdealGas
                      denseDemFoam.packedBedBinarySauter denseDemFoam.packedBedBinaryBeetstra PROPERTIES
                      LABELS "foam;cfdDem;solver" PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL"
                      TIMEOUT 300)
@@ -24,7 +27,13 @@ set_tests_properties(denseDemFoam.umfRamp PROPERTIES LABELS "foam;cfdDem;solver;
 add_test(NAME denseDemFoam.restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 add_test(NAME denseDemFoam.restartConservative
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} conservative)
-set_tests_properties(denseDemFoam.restart denseDemFoam.restartConservative PROPERTIES LABELS "foam;cfdDem;solver"
+add_test(NAME denseDemFoam.restartIdealGas
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} idealGas)
+# Gas mass of the ideal gas in a bubbling bed: dM = dt (in - out) every flow step (run_ideal_gas_mass.sh).
+add_test(NAME denseDemFoam.idealGasMass
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_ideal_gas_mass.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(denseDemFoam.restart denseDemFoam.restartConservative denseDemFoam.restartIdealGas
+                     denseDemFoam.idealGasMass PROPERTIES LABELS "foam;cfdDem;solver"
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600)
 # Momentum exchange (issue #4 Deliver 2): conservative |P - G_prev|/|G_prev| <= 1e-12 every flow step, the
 # semi-implicit mismatch reported and larger, the K dt_flow/m >= 1 fallback named (run_momentum_exchange.sh).

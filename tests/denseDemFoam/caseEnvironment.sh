@@ -6,4 +6,4 @@ export WM_PROJECT_DIR=/usr/share/openfoam
 export LD_LIBRARY_PATH="$bin/../lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+[ -n "${KEEP_CASE:-}" ] || trap 'rm -rf "$work"' EXIT

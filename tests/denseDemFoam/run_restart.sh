@@ -3,15 +3,21 @@
 # (gas fields in binary + liggghts.restart) to 0.02 s, must give the same particles: same count and
 # total mass, positions within 1e-10 relative (issue "Reliability" item 1), velocities reported.
 # With a momentumExchange mode (docs/cfd-dem.md) the case runs in it; conservative: the resumed run must
-# also freeze the drag from the restored K at once (no semi-implicit first flow step).
-# Usage: run_restart.sh <build/bin> [conservative|semiImplicit]
+# also freeze the drag from the restored K at once (no semi-implicit first flow step). idealGas: the case
+# runs with equationOfState idealGas at 101325 Pa (the density is rebuilt from the written p).
+# Usage: run_restart.sh <build/bin> [conservative|semiImplicit|idealGas]
 set -euo pipefail
 bin=${1:?usage: run_restart.sh <bin dir> [momentumExchange]}
 mode=${2:-}
 . "$(dirname "$0")/caseEnvironment.sh"
 run() { (cd "$1" && "$bin/denseDemFoam" > "log.denseDemFoam.$2" 2>&1) || { tail -20 "$1/log.denseDemFoam.$2"; echo FAIL; exit 1; }; }
 cp -r "$here/restartBubbling" "$work/straight"
-[ -z "$mode" ] || echo "momentumExchange    $mode;" >> "$work/straight/constant/couplingProperties"
+if [ "$mode" = idealGas ]; then  # equationOfState idealGas (rho from the restart's p) at 1 atm
+  sed -i "s/^gasDensity .*/equationOfState     idealGas;/" "$work/straight/constant/couplingProperties"
+  sed -i "s/uniform 0;/uniform 101325;/g" "$work/straight/0/p"
+elif [ -n "$mode" ]; then
+  echo "momentumExchange    $mode;" >> "$work/straight/constant/couplingProperties"
+fi
 (cd "$work/straight" && blockMesh > log.blockMesh 2>&1)
 cp -r "$work/straight" "$work/restarted"
 run "$work/straight" all

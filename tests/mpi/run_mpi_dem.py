@@ -18,6 +18,9 @@ reconstructPar, the gas (OpenFOAM) and the particles (LIGGGHTS `processors`) cut
   diffused kernel (sigma = d), 2.0 mm spheres below y = 0.03 m and 2.5 mm above, BeetstraPolydisperse drag
   (the local Sauter mean goes back to the particles too):
     gas-y/dem-x
+  idealGas-binary: the diffused-binary case with equationOfState idealGas at 101325 Pa (each particle's
+  drag gets its cells' gas density, sent back with the Sauter mean):
+    gas-y/dem-x
   conservative: divided, momentumExchange conservative (the drag force frozen over the sub-cycle from the
   mapped K and v; docs/cfd-dem.md):
     gas-x/dem-y
@@ -64,7 +67,8 @@ import mpicase  # noqa: E402
 from run_mpi import environment, sh  # noqa: E402  (the MPI environment and the logged run of the TFM/MFM test)
 
 FIELDS = ("alpha", "U", "p", "Ksl", "Us")
-TOLERANCES = {"divided": (1e-8, 1e-6), "diffused-binary": (1e-6, 1e-4), "conservative": (1e-8, 1e-5)}  # (position [m], field [-])
+TOLERANCES = {"divided": (1e-8, 1e-6), "diffused-binary": (1e-6, 1e-4), "idealGas-binary": (1e-6, 1e-4),
+              "conservative": (1e-8, 1e-5)}  # (position [m], field [-])
 CELL_VOLUME = 0.005 * 0.005 * 0.015
 HEADER = "FoamFile { version 2.0; format ascii; class %s; object %s; }\n"
 
@@ -88,13 +92,20 @@ def set_end(case, end, start_latest=False):
 def make_variant(case, variant):
     script = os.path.join(case, "constant", "liggghts", "in.liggghts")
     props = os.path.join(case, "constant", "couplingProperties")
-    if variant == "diffused-binary":
+    if variant in ("diffused-binary", "idealGas-binary"):
         edit(props, "voidFractionKernel  divided;", "voidFractionKernel  diffused;\nkernelBandwidth     1;")
         edit(props, "dragModel           ErgunWenYu;", "dragModel           BeetstraPolydisperse;")
         edit(script, "set group all diameter 0.0025 density 2526\n",
              "set group all diameter 0.0025 density 2526\n"
              "region lower block INF INF INF 0.03 INF INF units box\n"
              "set region lower diameter 0.002 density 2526\n")
+        if variant == "idealGas-binary":
+            edit(props, "gasDensity          1.2;", "equationOfState     idealGas;")
+            pfile = os.path.join(case, "0", "p")
+            with open(pfile) as f:
+                text = f.read()
+            with open(pfile, "w") as f:
+                f.write(text.replace("uniform 0;", "uniform 101325;"))
     elif variant == "conservative":
         edit(props, "minVoidFraction     0.3;", "minVoidFraction     0.3;\nmomentumExchange    conservative;")
     elif variant == "limiter":
@@ -185,6 +196,7 @@ def main():
                 ("divided", "gas-y/dem-x", ("y", "x")), ("divided", "gas-x/dem-x", ("x", "x")),
                 ("divided", "restart", ("x", "y")),
                 ("diffused-binary", "serial", None), ("diffused-binary", "gas-y/dem-x", ("y", "x")),
+                ("idealGas-binary", "serial", None), ("idealGas-binary", "gas-y/dem-x", ("y", "x")),
                 ("conservative", "serial", None), ("conservative", "gas-x/dem-y", ("x", "y")),
                 ("limiter", "serial", None), ("limiter", "gas-x/dem-y", ("x", "y"))]
         cases = {}
@@ -286,7 +298,7 @@ def main():
         print("graded mesh, np = 2: %s" % ("stops with the uniform-mesh message" if stopped else "DID NOT STOP as expected"))
         ok &= stopped
 
-        for variant in ("divided", "diffused-binary", "conservative"):
+        for variant in ("divided", "diffused-binary", "idealGas-binary", "conservative"):
             ptol, ftol = TOLERANCES[variant]
             serial = cases[(variant, "serial")]
             ref = particles(os.path.join(serial, tend, "particles.dump"))

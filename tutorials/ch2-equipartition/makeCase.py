@@ -137,8 +137,8 @@ gradSchemes     { default Gauss linear; }
 divSchemes
 {
     default         none;
-    div(alphaPhi,U) Gauss linearUpwind grad(U);
-    div(((alpha*nuGas)*dev2(T(grad(U))))) Gauss linear;
+    div(alphaRhoPhi,U) Gauss linearUpwind grad(U);
+    div(((alpha*muGas)*dev2(T(grad(U))))) Gauss linear;
 }
 laplacianSchemes { default Gauss linear corrected; }
 interpolationSchemes { default linear; }

@@ -6,6 +6,7 @@
 #include "coupling/DemBridge.h"
 #include "denseBed/closures/core/Constants.h"
 #include "denseBed/closures/drag/DragLaws.h"
+#include "denseBed/closures/gas/IdealGas.h"
 
 namespace
 {
@@ -223,11 +224,43 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
             IOobject::NO_WRITE
         )
     ),
-    gasDensity_(readInRange(dict_, "gasDensity", 0, GREAT, "(0, inf)", "kg/m3")),
+    gasDensity_(0),
     gasViscosity_(readInRange(dict_, "gasViscosity", 0, GREAT, "(0, inf)", "Pa s")),
     minVoidFraction_(0.3),
     meshView_(mesh)
 {
+    // The gas equation of state (models.md §2.1): constant rho_g, or the thesis' isothermal ideal gas.
+    const word eos(dict_.getOrDefault<word>("equationOfState", "constant"));
+    if (eos == "constant")
+    {
+        gasDensity_ = readInRange(dict_, "gasDensity", 0, GREAT, "(0, inf)", "kg/m3");
+    }
+    else if (eos == "idealGas")
+    {
+        if (dict_.found("gasDensity"))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "gasDensity is set with equationOfState idealGas: the density is then p M/(R T) from "
+                << "molarMass and temperature; remove gasDensity, or use equationOfState constant"
+                << exit(FatalIOError);
+        }
+        namespace gas = denseBed::closures::gas;
+        const scalar air = gas::airMolarMass, room = gas::roomTemperature;
+        molarMass_ = readInRange(dict_, "molarMass", 0, GREAT, "(0, inf)", "kg/mol", &air);
+        temperature_ = readInRange(dict_, "temperature", 0, GREAT, "(0, inf)", "K", &room);
+        compressibility_ = gas::idealGasCompressibility(molarMass_, temperature_);
+        gasDensity_ = gas::idealGasDensity(101325.0, molarMass_, temperature_);
+        idealGas_ = true;
+        Info<< "couplingProperties: equationOfState idealGas, rho_g = p M/(R T) with M = " << molarMass_
+            << " kg/mol, T = " << temperature_ << " K (" << gasDensity_ << " kg/m3 at 101325 Pa); "
+            << "p is the absolute pressure" << endl;
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict_)
+            << "equationOfState: unknown '" << eos << "' (valid: constant, idealGas) in "
+            << dict_.objectPath() << exit(FatalIOError);
+    }
     const scalar defaultMinVoidFraction = 0.3;
     minVoidFraction_ = readInRange
     (
@@ -566,11 +599,50 @@ void Foam::cfdDemCoupling::mapParticles
 }
 
 
+Foam::dimensionedScalar Foam::cfdDemCoupling::compressibility() const
+{
+    return dimensionedScalar("psi", dimDensity/dimPressure, compressibility_);
+}
+
+
+void Foam::cfdDemCoupling::correctGasDensity(const volScalarField& p, volScalarField& rho) const
+{
+    if (!idealGas_)
+    {
+        rho == dimensionedScalar("rho", dimDensity, gasDensity_);
+        return;
+    }
+    // rho_g = psi p (closures::gas::idealGasDensity); a pressure that is not positive is a gauge
+    // pressure in the case, or a solver failure: stop with where it is.
+    const auto check = [&](const scalarField& pf, const word& where)
+    {
+        forAll(pf, i)
+        {
+            if (!(pf[i] > 0) || !std::isfinite(pf[i]))
+            {
+                FatalErrorInFunction
+                    << "equationOfState idealGas: p = " << pf[i] << " Pa in " << where << " " << i
+                    << " at t = " << mesh_.time().timeName() << "; p must be the absolute pressure "
+                    << "(set 0/p in Pa, e.g. 101325 at the outlet), or use equationOfState constant in "
+                    << dict_.objectPath() << exit(FatalError);
+            }
+        }
+    };
+    check(p.primitiveField(), "cell");
+    forAll(p.boundaryField(), patchi)
+    {
+        check(p.boundaryField()[patchi], "face of patch " + p.boundaryField()[patchi].patch().name() + ",");
+    }
+    rho == compressibility()*p;
+}
+
+
 void Foam::cfdDemCoupling::setGasAtParticles
 (
     const volVectorField& U,
     const volScalarField& alpha,
-    const volVectorField& gradP
+    const volVectorField& gradP,
+    const volScalarField& rho
 )
 {
     // The weights of the last mapParticles() are still those of the current particles (nothing moved
@@ -591,6 +663,7 @@ void Foam::cfdDemCoupling::setGasAtParticles
     const double* Uc = reinterpret_cast<const double*>(U.primitiveField().cdata());
     const double* gradPc = reinterpret_cast<const double*>(gradP.primitiveField().cdata());
     const double* alphac = alpha.primitiveField().cdata();
+    const double* rhoc = rho.primitiveField().cdata();
 
     // Local Sauter mean <d> = sum V_p / sum (V_p/d_p) over the particles of each cell (thesis Eq. 5.4;
     // the map's kernel weights), for the polydisperse drag laws (y_i = d_i/<d>). Skipped when every
@@ -627,7 +700,7 @@ void Foam::cfdDemCoupling::setGasAtParticles
         sauter = cellSauter;
     }
 
-    const auto gas = dem_->gasAtParticles(polydisperse);
+    const auto gas = dem_->gasAtParticles(polydisperse, idealGas_);
     if (!distributed_)
     {
         for (int d = 0; d < 3; ++d)
@@ -640,12 +713,18 @@ void Foam::cfdDemCoupling::setGasAtParticles
         {
             map.gather(sauter, 1, 0, gas.sauterDiameter, 1);
         }
+        if (idealGas_)
+        {
+            map.gather(rhoc, 1, 0, gas.gasDensity, 1);
+        }
     }
     else
     {
         // Each gas rank: the partial sums over its own cells for the particles it received; back to the
         // particles' DEM ranks, which add them (ParticleExchange::reverseSum).
-        const int width = polydisperse ? 8 : 7;
+        // Row: u_g (3), grad p (3), eps_g, then <d> and rho_g where needed.
+        const int width = 7 + (polydisperse ? 1 : 0) + (idealGas_ ? 1 : 0);
+        const int rhoColumn = polydisperse ? 8 : 7;
         replyRows_.resize(width*m);
         for (int d = 0; d < 3; ++d)
         {
@@ -656,6 +735,10 @@ void Foam::cfdDemCoupling::setGasAtParticles
         if (polydisperse)
         {
             map.gather(sauter, 1, 0, replyRows_.data() + 7, width);
+        }
+        if (idealGas_)
+        {
+            map.gather(rhoc, 1, 0, replyRows_.data() + rhoColumn, width);
         }
         gasRows_.resize(width*n);
         try
@@ -678,6 +761,10 @@ void Foam::cfdDemCoupling::setGasAtParticles
             if (polydisperse)
             {
                 gas.sauterDiameter[a] = row[7];
+            }
+            if (idealGas_)
+            {
+                gas.gasDensity[a] = row[rhoColumn];
             }
         }
     }

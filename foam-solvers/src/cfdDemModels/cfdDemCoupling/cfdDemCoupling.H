@@ -10,10 +10,19 @@ Description
         dragModel           ErgunWenYu;    // closures::drag::AllDragLaws
         voidFractionKernel  divided;       // centre | divided | diffused
         kernelBandwidth     1;             // sigma/d of "diffused"
-        gasDensity          1.2;           // [kg/m3]
+        equationOfState     constant;      // constant | idealGas
+        gasDensity          1.2;           // [kg/m3] (constant)
+        molarMass           0.0289647;     // [kg/mol] (idealGas; default dry air)
+        temperature         293.15;        // [K] (idealGas; isothermal)
         gasViscosity        1.8e-5;        // [Pa s]
         minVoidFraction     0.3;           // below it solids are moved to neighbours
         momentumExchange    semiImplicit;  // semiImplicit | conservative (docs/cfd-dem.md)
+
+    equationOfState idealGas (models.md §2.1, the thesis gas): rho_g = p M/(R T)
+    with p the absolute pressure (0/p in Pa, e.g. 101325 at the outlet),
+    isothermal; the gas equations are then those of a compressible gas and
+    every particle's drag gets the density of its cells. constant: rho_g
+    fixed, p may be a gauge pressure.
 
     The DEM sub-cycles deltaT/demTimestep steps per flow step (one source of
     truth: denseBed::cfdDem::CouplingClock; an error names both values if the
@@ -98,7 +107,10 @@ class cfdDemCoupling
     const fvMesh& mesh_;
     IOdictionary dict_;
     fileName script_;  // the LIGGGHTS input script, for messages
-    scalar gasDensity_;
+    bool idealGas_ = false;  // equationOfState idealGas
+    scalar gasDensity_;      // constant: rho_g; idealGas: rho_g at 1 atm (the drag's unused fallback)
+    scalar compressibility_ = 0;  // psi = d rho_g/d p [s2/m2]: M/(R T), 0 for constant
+    scalar molarMass_ = 0, temperature_ = 0;
     scalar gasViscosity_;
     scalar minVoidFraction_;
     bool conservative_ = false;  // momentumExchange conservative
@@ -137,16 +149,30 @@ public:
     cfdDemCoupling(const fvMesh& mesh, const Time& runTime);
     ~cfdDemCoupling();
 
-    scalar gasDensity() const { return gasDensity_; }
     scalar gasViscosity() const { return gasViscosity_; }
+
+    //- equationOfState idealGas: rho_g depends on p.
+    bool compressible() const { return idealGas_; }
+    //- d rho_g/d p [s2/m2]: M/(R T) for idealGas, 0 for constant.
+    dimensionedScalar compressibility() const;
+    //- rho_g from the equation of state, cells and patches; idealGas: a FatalError naming the cell or
+    //  patch face if p is not a positive absolute pressure.
+    void correctGasDensity(const volScalarField& p, volScalarField& rho) const;
     label demStepsPerFlowStep() const { return clock_->demStepsPerFlowStep(); }
 
     //- Particles -> cells: void fraction, implicit drag coefficient Ksl = sum w K / V
     //  [kg/m3/s] and the K-weighted particle velocity Us.
     void mapParticles(volScalarField& alpha, volScalarField& Ksl, volVectorField& Us);
 
-    //- Cells -> particles (same weights): u_g, eps_g and grad p for the drag fix.
-    void setGasAtParticles(const volVectorField& U, const volScalarField& alpha, const volVectorField& gradP);
+    //- Cells -> particles (same weights): u_g, eps_g and grad p for the drag fix, and rho_g when the gas
+    //  is compressible.
+    void setGasAtParticles
+    (
+        const volVectorField& U,
+        const volScalarField& alpha,
+        const volVectorField& gradP,
+        const volScalarField& rho
+    );
 
     //- Advances the DEM one flow step.
     void evolveDem();
