@@ -1,7 +1,11 @@
 #!/usr/bin/python3
 """Analysis of the DPMFoam vs denseDemFoam Goldschmidt benchmark (bench/dpm/README.md).
 
-  analyse.py RUN OUT [--window T0 T1]
+  analyse.py RUN OUT [--window T0 T1] [--reuse-dpm DIR]
+
+--reuse-dpm DIR: where RUN has no dpm/ case (DPMFoam costs about 6 CPU-hours per 0.5 s, so it is not rerun
+for every denseDemFoam change), DPMFoam's h_bed and dp series come from DIR/series_dpm.csv and its cost
+from the dpm row of DIR/dpm_comparison.csv, an earlier analysis of the same DPMFoam run.
 
 RUN: bench/dpm/run (cases dpm/, dem/ and optionally dem_dt2e-5/, and the denseDemFoam-only dem_long/ and
 dem_lattice/, each averaged over the second half of its own run); OUT: bench/dpm/results.
@@ -118,8 +122,20 @@ def main():
     if "--window" in args:
         i = args.index("--window")
         win = (float(args[i + 1]), float(args[i + 2]))
+    reuse = args[args.index("--reuse-dpm") + 1] if "--reuse-dpm" in args else None
     os.makedirs(out, exist_ok=True)
     cases = []
+    reused_cost = None
+    if reuse and not os.path.isdir(os.path.join(run, "dpm")):
+        h, dp = [], []
+        with open(os.path.join(reuse, "series_dpm.csv")) as f:
+            for r in csv.DictReader(f):
+                h.append((float(r["t_s"]), float(r["h_bed_m"]), 24750))
+                if r["dp_Pa"]:
+                    dp.append((float(r["t_s"]), float(r["dp_Pa"])))
+        with open(os.path.join(reuse, "dpm_comparison.csv")) as f:
+            reused_cost = next(r for r in csv.DictReader(f) if r["case"] == "dpm")
+        cases.append(dict(name="dpm", solver="DPMFoam", tim=[], dp=dp, h=h, tend=float(reused_cost["t_end_s"])))
     for name, solver in (("dpm", "DPMFoam"), ("dem", "denseDemFoam"), ("dem_dt2e-5", "denseDemFoam"),
                          ("dem_long", "denseDemFoam"), ("dem_lattice", "denseDemFoam")):
         c = os.path.join(run, name)
@@ -146,6 +162,10 @@ def main():
             cw0, cw1 = w0, w1
         cpu_w, wall_w, span = rate(c["tim"], cw0, cw1)
         cpu_all, wall_all, span_all = rate(c["tim"], 0.0, c["tend"])
+        if c["name"] == "dpm" and reused_cost is not None:   # from the earlier analysis (--reuse-dpm)
+            cpu_w, wall_w = float(reused_cost["cpu_s_per_sim_s"]), float(reused_cost["wall_s_per_sim_s"])
+            cpu_all = float(reused_cost["cpu_s_per_sim_s_whole_run"])
+            wall_all = float(reused_cost["wall_s_per_sim_s_whole_run"])
         hb, nh = mean_in([(t, x) for t, x, _ in c["h"]], cw0, cw1)
         dpm, nd = mean_in(c["dp"], cw0, cw1)
         rows.append(dict(case=c["name"], solver=c["solver"], t_end_s=c["tend"], window_from_s=cw0,
