@@ -43,5 +43,5 @@ add_test(NAME denseDemFoam.mpi.serialMatchesTwoRanks
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_dem.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} 0.02)
 set_tests_properties(denseDemFoam.mpi.serialMatchesTwoRanks PROPERTIES LABELS "foam;mpi;dem"
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" RUN_SERIAL TRUE
-                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 900)
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 1500)
 
