@@ -18,12 +18,13 @@ if [ ! -f "$packing" ]; then
 fi
 cp "$packing" bubblingBed/packing.data && cp "$packing" packing.data
 (cd bubblingBed && blockMesh > log.blockMesh 2>&1)
-t0=$(date +%s.%N)
-(cd bubblingBed && denseDemFoam > log.denseDemFoam 2>&1)
-t1=$(date +%s.%N)
-denseLiggghts -in in.frozenGas -log none -screen none   # read_data packing.data from this directory
-t2=$(date +%s.%N)
+# Wall and CPU (user + system) seconds of each run: on a shared machine the CPU ratio is the steadier one.
+/usr/bin/time -f "%e %U %S" -o time.coupled bash -c 'cd bubblingBed && denseDemFoam > log.denseDemFoam 2>&1'
+/usr/bin/time -f "%e %U %S" -o time.frozen denseLiggghts -in in.frozenGas -log none -screen none  # read_data packing.data here
 split=$(grep '^DEM:' bubblingBed/log.denseDemFoam | tail -1 | sed 's/.*time //')
-awk -v a="$t0" -v b="$t1" -v c="$t2" 'BEGIN{
-  printf "coupled (denseDemFoam) %.1f s, pure DEM with frozen gas %.1f s, ratio %.3f\n", b - a, c - b, (b - a) / (c - b) }'
+read -r wc uc sc < time.coupled
+read -r wf uf sf < time.frozen
+awk -v wc="$wc" -v uc="$uc" -v sc="$sc" -v wf="$wf" -v uf="$uf" -v sf="$sf" 'BEGIN{ cc = uc + sc; cf = uf + sf
+  printf "coupled (denseDemFoam) %.1f s wall, %.1f s CPU; pure DEM with frozen gas %.1f s wall, %.1f s CPU\n", wc, cc, wf, cf
+  printf "ratio coupled / pure DEM: wall %.3f, CPU %.3f\n", wc / wf, cc / cf }'
 echo "coupled run split: $split"

@@ -9,6 +9,8 @@ packages=(
   libopenmpi-dev openmpi-bin mpi-default-dev
   # numerics, I/O, tests, benchmarks, build
   libeigen3-dev libhdf5-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # GNU time: wall and CPU seconds of whole runs in the bench/ scripts
+  time
   # image I/O of the analysis toolkit's DIA (libpng + libjpeg; libopencv-dev would pull ~170 packages)
   libpng-dev libjpeg-dev
   # PNG plots of the tutorials and the analysis CLI (python3 + matplotlib, driven by tools/plot)

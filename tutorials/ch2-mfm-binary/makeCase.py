@@ -30,6 +30,10 @@ p.add_argument("--residualAlphaKtgf", type=float, default=1e-4,
                help="no particle interaction below this solids fraction (thesis 0.01%%)")
 p.add_argument("--friction", choices=["JohnsonJackson", "none"], default="JohnsonJackson",
                help="frictional normal stress (the thesis has none; see README)")
+p.add_argument("--alphaMinFriction", type=float, default=0.50,
+               help="solids fraction where the frictional normal stress starts, below epsMax.  From 0.50 the bed "
+                    "rests at 0.54, below its minimum fluidization at 1.2 m/s; 0.59 lets it pack to eps_g = 0.41 "
+                    "(the thesis' eps_mf is 0.40) and fluidize, with --alpha0 0.579 --maxDeltaT 5e-5 (README)")
 p.add_argument("--frictionShare", choices=["massFraction", "numberFraction"], default="massFraction",
                help="share of the frictional normal stress among the species (docs/mfm.md)")
 a = p.parse_args()
@@ -103,12 +107,14 @@ restitution         %.12g;
 gas { density 1.2; viscosity 1.8e-5; }
 // The thesis has no frictional stress; with g0 capped at 0.999 eps_max (models.md §3.3) the kinetic
 // pressure cannot hold a bed near U_mf, and the total solids fraction then passes eps_max (README).
+// From alphaMinFriction 0.50 the bed rests at 0.54 and is not fluidized at 1.2 m/s; 0.59 lets it pack
+// at eps_g = 0.41, next to the thesis' eps_mf = 0.40 (README, "Why the bed segregates within seconds").
 frictionalPressure  %s;
-JohnsonJacksonCoeffs { Fr 0.05; eta 2; p 5; alphaMinFriction 0.50; }
+JohnsonJacksonCoeffs { Fr 0.05; eta 2; p 5; alphaMinFriction %.12g; }
 frictionalStressShare %s;
 // thesis: no particle-particle interaction below 0.01%% solids (L2867-2877)
 residualAlphaKtgf   %.12g;
-""" % (a.epsMax, a.e, a.friction, a.frictionShare, a.residualAlphaKtgf))
+""" % (a.epsMax, a.e, a.friction, a.alphaMinFriction, a.frictionShare, a.residualAlphaKtgf))
 write("system/controlDict", header("dictionary", "controlDict") + """application     denseMfmFoam;
 startFrom       latestTime;
 startTime       0;
