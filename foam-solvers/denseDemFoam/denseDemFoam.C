@@ -24,6 +24,7 @@ Description
 #include "fvCFD.H"
 #include "pimpleControl.H"
 #include "cfdDemCoupling.H"
+#include "fluxReconstruction.H"
 
 int main(int argc, char *argv[])
 {
@@ -50,6 +51,7 @@ int main(int argc, char *argv[])
 
     #include "readGravitationalAcceleration.H"
     #include "createFields.H"
+    const denseFv::fluxReconstruction reconstructFlux(mesh);  // fvc::reconstruct, mesh tensor cached
 
     Info<< "\nStarting time loop\n" << endl;
 

@@ -39,7 +39,7 @@
             const surfaceScalarField pressureFlux(pEqn.flux()/(alphaf*rhof));  // -eps_f rAU_f snGrad(p)|Sf|
             phi = phiHbyA + pressureFlux;
             p.relax();
-            U = HbyA + rAU*fvc::reconstruct((phiForces + pressureFlux)/rAUf);
+            U = HbyA + rAU*reconstructFlux((phiForces + pressureFlux)/rAUf);
             U.correctBoundaryConditions();
             alphaRhoPhi = alphaf*rhof*phi;
         }

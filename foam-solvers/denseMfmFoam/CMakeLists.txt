@@ -2,6 +2,7 @@
 # library, numerics from the phase-system core shared with denseTfmFoam (docs/mfm.md).
 add_executable(denseMfmFoam denseMfmFoam.C)
 target_include_directories(denseMfmFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/../src/fvTools
                            ${CMAKE_CURRENT_SOURCE_DIR}/../src/denseFoamModels/closureFields
                            ${CMAKE_CURRENT_SOURCE_DIR}/../src/densePhaseSystem)
 target_link_libraries(denseMfmFoam PRIVATE OpenFOAM::core denseBed::closures)

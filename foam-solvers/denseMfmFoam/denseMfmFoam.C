@@ -23,6 +23,7 @@ Description
 #include "IOmanip.H"
 #include "upwind.H"
 #include "OFstream.H"
+#include "fluxReconstruction.H"
 #include "fixedFluxPressureFvPatchScalarField.H"
 #include "mfmModels.H"
 #include "facePartialElimination.H"
@@ -47,6 +48,7 @@ int main(int argc, char *argv[])
     #include "createControl.H"
     #include "readGravitationalAcceleration.H"
     #include "createFields.H"
+    const denseFv::fluxReconstruction reconstructFlux(mesh);  // fvc::reconstruct, mesh tensor cached
 
     const bool adjustTimeStep =
         runTime.controlDict().getOrDefault<Switch>("adjustTimeStep", false);

@@ -220,11 +220,11 @@
     scalar maxUs = 0;
     for (label i = 0; i < nSpecies; ++i)
     {
-        Us[i] = fvc::reconstruct(phis[i]);
+        Us[i] = reconstructFlux(phis[i]);
         Us[i].correctBoundaryConditions();
         maxUs = max(maxUs, gMax(mag(Us[i])().primitiveField()));
     }
-    Ug = fvc::reconstruct(phiG);
+    Ug = reconstructFlux(phiG);
     Ug.correctBoundaryConditions();
     const scalar maxUg = gMax(mag(Ug)().primitiveField());
     densePhase::checkVelocityLimit

@@ -27,6 +27,7 @@ Description
 #include "checkSolidsFractions.H"
 #include "velocityLimit.H"
 #include "faceDdtCorr.H"
+#include "fluxReconstruction.H"
 
 int main(int argc, char *argv[])
 {
@@ -41,6 +42,7 @@ int main(int argc, char *argv[])
     #include "createControl.H"
     #include "readGravitationalAcceleration.H"
     #include "createFields.H"
+    const denseFv::fluxReconstruction reconstructFlux(mesh);  // fvc::reconstruct, mesh tensor cached
 
     const bool adjustTimeStep =
         runTime.controlDict().getOrDefault<Switch>("adjustTimeStep", false);

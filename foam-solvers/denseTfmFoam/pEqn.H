@@ -135,9 +135,9 @@
         }
     }
 
-    U1 = fvc::reconstruct(phi1);
+    U1 = reconstructFlux(phi1);
     U1.correctBoundaryConditions();
-    U2 = fvc::reconstruct(phi2);
+    U2 = reconstructFlux(phi2);
     U2.correctBoundaryConditions();
     const scalar maxU1 = gMax(mag(U1)().primitiveField());
     const scalar maxU2 = gMax(mag(U2)().primitiveField());

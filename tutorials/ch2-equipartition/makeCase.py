@@ -152,6 +152,8 @@ out("system/fvSolution", header("dictionary", "fvSolution") + """solvers
     UFinal { $U; }
 }
 PIMPLE { momentumPredictor yes; nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0; }
+// grad(U) is needed three times per step: computed once, the same to the bit (docs/benchmarks.md)
+cache { grad(U); }
 """)
 out("0/U", header("volVectorField", "U") + f"""dimensions [0 1 -1 0 0 0 0];
 internalField uniform (0 0 0);
