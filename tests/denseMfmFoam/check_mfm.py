@@ -235,7 +235,8 @@ def test_trace_species(bindir, work):
     subprocess.run([sys.executable, make_ch2, case, "--nx", "15", "--ny", "40", "--endTime", "0.4", "--write", "0.1",
                     "--frictionShare", "numberFraction",
                     # the friction onset, bed and step of the recorded event (the tutorial's earlier defaults)
-                    "--alphaMinFriction", "0.50", "--alpha0", "0.55", "--maxDeltaT", "2e-4"],
+                    "--alphaMinFriction", "0.50", "--alpha0", "0.55", "--maxDeltaT", "2e-4",
+                    "--residualAlphaKtgf", "1e-4"],
                    check=True, stdout=subprocess.DEVNULL)
     cd = os.path.join(case, "system", "controlDict")
     s = open(cd).read().replace("writeFormat     binary;", "writeFormat     ascii;")

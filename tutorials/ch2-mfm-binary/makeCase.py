@@ -4,7 +4,7 @@
 (2526 kg/m3), background gas at U (1.20 m/s) with a 5% random fluctuation of the inlet velocity, Ergun/Wen-Yu drag,
 Ma-Ahmadi g0 with eps_max 0.60, restitution e.  Left/right walls: gas no-slip, particles free-slip; top:
 atmospheric pressure; front/back: 2-D (one cell, empty).
-Usage: makeCase.py <case dir> [--nx 45 --ny 120 --U 1.20 --e 0.97 --epsMax 0.60 --endTime 20 --alpha0 0.55
+Usage: makeCase.py <case dir> [--nx 45 --ny 120 --U 1.20 --e 0.97 --epsMax 0.60 --endTime 20 --alpha0 0.579
        --small 0.25 --write 0.05 --species small:1.5e-3,large:2.5e-3]"""
 import argparse
 import os
@@ -18,25 +18,34 @@ p.add_argument("--U", type=float, default=1.20, help="background superficial gas
 p.add_argument("--e", type=float, default=0.97, help="coefficient of restitution")
 p.add_argument("--epsMax", type=float, default=0.60, help="maximum packing of g0 (fixed)")
 p.add_argument("--endTime", type=float, default=20.0)
-p.add_argument("--alpha0", type=float, default=0.55, help="initial total solids fraction of the bed")
+p.add_argument("--alpha0", type=float, default=None,
+               help="initial total solids fraction of the bed (default min(0.579, 0.965 epsMax), just below the "
+                    "start-up limit 0.97 epsMax: the bed starts near the packing it rests at; earlier 0.55)")
 p.add_argument("--h0", type=float, default=0.15, help="initial bed height [m]")
 p.add_argument("--small", type=float, default=0.25, help="volume fraction of the first species in the solids")
 p.add_argument("--species", default="small:1.5e-3,large:2.5e-3", help="name:diameter,... (1 to 8 species)")
 p.add_argument("--write", type=float, default=0.05, help="write interval [s]")
 p.add_argument("--series", type=float, default=0.01, help="bedSeries interval [s]")
-p.add_argument("--maxDeltaT", type=float, default=2e-4)
+p.add_argument("--maxDeltaT", type=float, default=5e-5,
+               help="largest time step [s] (earlier 2e-4; with the frictional stress from 0.59, 2e-4 failed at 0.22 s "
+                    "on the quick grid)")
 p.add_argument("--fluctuation", type=float, default=0.05, help="amplitude of the uniform random inlet fluctuation")
-p.add_argument("--residualAlphaKtgf", type=float, default=1e-4,
-               help="no particle interaction below this solids fraction (thesis 0.01%%)")
+p.add_argument("--residualAlphaKtgf", type=float, default=1e-2,
+               help="no particle interaction below this solids fraction (thesis 0.01%%, i.e. 1e-4; 1e-2 here: with 1e-4 "
+                    "the dilute cells above the bed surface go unstable on the thesis grid, README)")
 p.add_argument("--friction", choices=["JohnsonJackson", "none"], default="JohnsonJackson",
                help="frictional normal stress (the thesis has none; see README)")
-p.add_argument("--alphaMinFriction", type=float, default=0.50,
-               help="solids fraction where the frictional normal stress starts, below epsMax.  From 0.50 the bed "
-                    "rests at 0.54, below its minimum fluidization at 1.2 m/s; 0.59 lets it pack to eps_g = 0.41 "
-                    "(the thesis' eps_mf is 0.40) and fluidize, with --alpha0 0.579 --maxDeltaT 5e-5 (README)")
+p.add_argument("--alphaMinFriction", type=float, default=None,
+               help="solids fraction where the frictional normal stress starts (default epsMax - 0.01: the bed packs "
+                    "at eps_g = 0.41, the thesis' eps_mf being 0.40, and is fluidized at 1.2 m/s; from the earlier "
+                    "0.50 it rested at 0.54, below its minimum fluidization: README)")
 p.add_argument("--frictionShare", choices=["massFraction", "numberFraction"], default="massFraction",
                help="share of the frictional normal stress among the species (docs/mfm.md)")
 a = p.parse_args()
+if a.alphaMinFriction is None:
+    a.alphaMinFriction = a.epsMax - 0.01
+if a.alpha0 is None:
+    a.alpha0 = min(0.579, 0.965 * a.epsMax)
 
 species = [(s.split(":")[0], float(s.split(":")[1])) for s in a.species.split(",")]
 frac = [a.small] + [(1 - a.small) / (len(species) - 1)] * (len(species) - 1) if len(species) > 1 else [1.0]
@@ -112,7 +121,7 @@ gas { density 1.2; viscosity 1.8e-5; }
 frictionalPressure  %s;
 JohnsonJacksonCoeffs { Fr 0.05; eta 2; p 5; alphaMinFriction %.12g; }
 frictionalStressShare %s;
-// thesis: no particle-particle interaction below 0.01%% solids (L2867-2877)
+// thesis: no particle-particle interaction below 0.01%% solids (L2867-2877); 1%% here by default (README)
 residualAlphaKtgf   %.12g;
 """ % (a.epsMax, a.e, a.friction, a.alphaMinFriction, a.frictionShare, a.residualAlphaKtgf))
 write("system/controlDict", header("dictionary", "controlDict") + """application     denseMfmFoam;
