@@ -57,9 +57,12 @@ def times(case):
     return sorted(ts)
 
 
-def series(case, alpha_name):
-    """Per written time: t, h_bed, h95, dp, min alpha, max alpha, all finite."""
-    n = NX * NY
+def series(case, alpha_name, nx=NX, ny=NY):
+    """Per written time: t, h_bed, h95, dp, min alpha, max alpha, all finite (grid nx x ny over 0.15 x 1 m;
+    dp between the bottom row and the row centred nearest y = 0.9025 m)."""
+    n = nx * ny
+    dy = 1.0 / ny
+    top = min(ny - 1, int(round(0.9025 / dy - 0.5)))
     rows = []
     for t, d in times(case):
         fa = os.path.join(case, d, alpha_name)
@@ -69,19 +72,19 @@ def series(case, alpha_name):
         a = read_scalar_field(fa, n)
         p = read_scalar_field(fp, n)
         finite = all(math.isfinite(x) for x in a) and all(math.isfinite(x) for x in p)
-        row_a = [sum(a[j * NX:(j + 1) * NX]) / NX for j in range(NY)]
+        row_a = [sum(a[j * nx:(j + 1) * nx]) / nx for j in range(ny)]
         tot = sum(row_a)
-        h_bed = 2 * sum(row_a[j] * (j + 0.5) * DY for j in range(NY)) / tot if tot > 0 else float("nan")
+        h_bed = 2 * sum(row_a[j] * (j + 0.5) * dy for j in range(ny)) / tot if tot > 0 else float("nan")
         acc, h95 = 0.0, float("nan")
-        for j in range(NY):
+        for j in range(ny):
             if acc + row_a[j] >= 0.95 * tot:
-                h95 = (j + (0.95 * tot - acc) / row_a[j]) * DY
+                h95 = (j + (0.95 * tot - acc) / row_a[j]) * dy
                 break
             acc += row_a[j]
-        pb = sum(p[0:NX]) / NX
-        pt = sum(p[P_ROW_TOP * NX:(P_ROW_TOP + 1) * NX]) / NX
+        pb = sum(p[0:nx]) / nx
+        pt = sum(p[top * nx:(top + 1) * nx]) / nx
         rows.append(dict(t=t, h_bed=h_bed, h95=h95, dp=pb - pt, amin=min(a), amax=max(a), finite=finite,
-                         solids=tot / NY))
+                         solids=tot / ny))
     return rows
 
 

@@ -26,6 +26,8 @@ import tempfile
 import time
 
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+import pareto  # noqa: E402
 root = os.path.dirname(os.path.dirname(here))
 ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 ap.add_argument("--grids", default="15x43,30x85,60x170")
@@ -98,13 +100,8 @@ for nx, ny in grids:
         rows.append(run(nx, ny, co))
         print("   ", rows[-1], flush=True)
 ref = max(rows, key=lambda r: (r["cells"], -r["maxCo"]))
-for r in rows:
-    for q in ("t_det[s]", "D_det[m]", "dp_bed[Pa]"):
-        r["err_" + q.split("[")[0]] = abs(r[q] - ref[q]) / abs(ref[q]) if ref[q] == ref[q] else float("nan")
-    r["err_max"] = max(r["err_t_det"], r["err_D_det"], r["err_dp_bed"])
-    r["speedup"] = ref["cpu[s]"] / r["cpu[s]"]
-ok = [r for r in rows if r["err_max"] <= 0.05]
-best = min(ok, key=lambda r: r["cpu[s]"]) if ok else None
+pareto.relative_errors(rows, ref, ("t_det[s]", "D_det[m]", "dp_bed[Pa]"))
+best = pareto.recommended(rows)
 keys = ["grid", "cells", "maxCo", "steps", "wall[s]", "cpu[s]", "speedup", "t_det[s]", "D_det[m]", "dp_bed[Pa]",
         "err_t_det", "err_D_det", "err_dp_bed", "err_max", "ok"]
 with open(os.path.join(a.out, "tfm_injection.csv"), "w") as f:
@@ -123,27 +120,7 @@ md.append(f"Reference: {ref['grid']} at maxCo {ref['maxCo']:g}. Recommended (fas
           + (f"{best['grid']} at maxCo {best['maxCo']:g}, {best['speedup']:.2f}× faster." if best else "none within 5%."))
 open(os.path.join(a.out, "tfm_injection.md"), "w").write("\n".join(md) + "\n")
 print("\n".join(md))
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    for r in rows:
-        if r is ref:
-            continue
-        ax.plot(r["cpu[s]"], 100 * r["err_max"], "o", color="C0")
-        ax.annotate(f"{r['grid']}, Co {r['maxCo']:g}", (r["cpu[s]"], 100 * r["err_max"]), fontsize=7, xytext=(4, 2), textcoords="offset points")
-    if best:
-        ax.plot(best["cpu[s]"], 100 * best["err_max"], "*", ms=14, color="C3", label="recommended")
-    ax.axhline(5, color="grey", ls="--", lw=0.8)
-    ax.set_xscale("log")
-    ax.set_xlabel("CPU time [s] (0.3 s of bed time)")
-    ax.set_ylabel("largest error vs reference [%] (t_det, D_det, Δp)")
-    ax.set_title(f"denseTfmFoam, ch4 injection {a.velocity:g} m/s; reference {ref['grid']}, Co {ref['maxCo']:g}", fontsize=9)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.out, "tfm_injection.png"), dpi=120)
-except ImportError:
-    print("no matplotlib: no Pareto plot")
+pareto.plot(rows, ref, best, lambda r: f"{r['grid']}, Co {r['maxCo']:g}", os.path.join(a.out, "tfm_injection.png"),
+            "CPU time [s] (0.3 s of bed time)", "largest error vs reference [%] (t_det, D_det, Δp)",
+            f"denseTfmFoam, ch4 injection {a.velocity:g} m/s; reference {ref['grid']}, Co {ref['maxCo']:g}")
 shutil.rmtree(work, ignore_errors=True)
