@@ -21,21 +21,16 @@ HEIGHT = 0.40
 
 
 def internal_field(path):
-    """internalField of an OpenFOAM volScalarField or volVectorField, ascii or binary, as an array."""
+    """internalField of an OpenFOAM volScalarField, ascii or binary, as an array (uniform: one value)."""
     raw = open(path, "rb").read()
     start = raw.index(b"internalField")
-    m = re.compile(rb"nonuniform\s+List<(\w+)>\s*(\d+)\s*\(").search(raw, start)
+    m = re.compile(rb"nonuniform\s+List<scalar>\s*(\d+)\s*\(").search(raw, start)
     if m is None:
-        u = re.compile(rb"uniform\s+\(?([-+\deE. ]+)\)?").search(raw, start)
-        return np.array(u.group(1).split(), float)
-    n, ncomp = int(m.group(2)), (1 if m.group(1) == b"scalar" else 3)
-    body = raw[m.end():]
+        return np.array([float(re.compile(rb"uniform\s+([-+\deE.]+)").search(raw, start).group(1))])
+    n = int(m.group(1))
     if re.search(rb"format\s+binary", raw[:start]):
-        a = np.frombuffer(body[:8 * n * ncomp], dtype="<f8").copy()
-    else:
-        a = np.array(body[:body.index(b")\n;") if ncomp == 1 else None].replace(b"(", b" ").replace(b")", b" ")
-                     .split()[:n * ncomp], float)
-    return a.reshape(n, ncomp) if ncomp > 1 else a
+        return np.frombuffer(raw[m.end():m.end() + 8 * n], dtype="<f8").copy()
+    return np.array(raw[m.end():].split(b")", 1)[0].split(), float)
 
 
 def times(case):
