@@ -75,10 +75,12 @@ TEST(Hdf5Series, EveryRowIsOnDiskAtOnce) {
 }
 
 // A writer killed with SIGKILL at a random moment leaves a readable series holding every row it had
-// finished: rows 0..n-1 with value k in row k (issue #10 item 4).
+// finished: rows 0..n-1 with value k in row k (issue #10 item 4). Whether a kill lands inside a write
+// (path.tmp left behind) is chance, about one in two here; trials go on until two have, so that the rename
+// is tested on every run rather than on most (a CI run once saw six misses in a row).
 TEST(Hdf5Series, KilledWriterLeavesEveryEarlierRowReadable) {
     int midWrite = 0;
-    for (int trial = 0; trial < 6; ++trial) {
+    for (int trial = 0; trial < 200 && (trial < 6 || midWrite < 2); ++trial) {
         const std::string path = tempPath("series/killed" + std::to_string(trial) + ".h5");
         const pid_t child = ::fork();
         ASSERT_GE(child, 0);
@@ -86,7 +88,7 @@ TEST(Hdf5Series, KilledWriterLeavesEveryEarlierRowReadable) {
             output::Hdf5SeriesWriter w(path, {"k", "value"});
             for (int k = 0;; ++k) w.row({std::to_string(k), std::to_string(3 * k)});
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(40 + 23 * trial));
+        std::this_thread::sleep_for(std::chrono::milliseconds(trial < 6 ? 40 + 23 * trial : 20 + 7 * (trial % 11)));
         ::kill(child, SIGKILL);
         int status = 0;
         ::waitpid(child, &status, 0);
@@ -101,7 +103,7 @@ TEST(Hdf5Series, KilledWriterLeavesEveryEarlierRowReadable) {
             ASSERT_EQ(s.columns[1][k], 3.0 * static_cast<double>(k));
         }
     }
-    EXPECT_GE(midWrite, 1) << "no kill landed inside a write: the test did not test the rename";
+    EXPECT_GE(midWrite, 2) << "in 200 trials fewer than two kills landed inside a write: the test did not test the rename";
 }
 
 TEST(Hdf5Series, ForeignTruncatedAndIncompleteFilesGiveClearErrors) {
