@@ -86,7 +86,9 @@ fields_ok "$ref" 9 && fail "self-check: a truncated U passes the check"
 # ---- the trials ----
 hits=0
 k=0
-for trial in $trials; do
+# run_trial <trial>: one kill and its checks (the loop body; `return` ends a trial).
+run_trial() {
+  local trial=$1
   k=$((k + 1))
   case="$work/trial$k"
   cp -r "$base" "$case"
@@ -116,7 +118,7 @@ for trial in $trials; do
       kill -9 "$pid" 2> /dev/null && killedAt=delay ;;
   esac
   wait "$pid" 2> /dev/null; rc=$?
-  if [ -z "$killedAt" ]; then fail "trial $k ($trial): the run ended (exit $rc) before the kill"; continue; fi
+  if [ -z "$killedAt" ]; then fail "trial $k ($trial): the run ended (exit $rc) before the kill"; return; fi
   [ "$rc" -eq 137 ] || fail "trial $k ($trial): exit $rc, expected 137 (SIGKILL)"
   times=$(cd "$case" && ls -d 0.0* 2> /dev/null | sort -g)
   latest=$(echo "$times" | tail -1)
@@ -156,8 +158,15 @@ for trial in $trials; do
        "$( [ $bad -eq 0 ] && echo readable || echo "NOT all readable" ); latest $latest:$state" \
        "temporary files left: ${tmpLeft:-none}; its fields: $foamState; $resumed"
   rm -rf "$case" "$resume"
+}
+for trial in $trials; do run_trial "$trial"; done
+# Whether a kill lands while a DEM file is open is timing (a loaded machine can miss it): up to four
+# more tmp trials until one has, so the rename is tested on every run.
+extra=0
+while [ "$hits" -lt 1 ] && [ "$extra" -lt 4 ]; do
+  extra=$((extra + 1)); echo "no kill inside a DEM write yet: extra trial $extra"; run_trial tmp:liggghts.restart
 done
 echo "$hits trial(s) killed while a DEM file was being written"
-[ "$hits" -ge 1 ] || fail "no trial was killed while a DEM file was being written (timing): rerun"
+[ "$hits" -ge 1 ] || fail "no trial was killed while a DEM file was being written in $k trials (timing)"
 [ "$failures" -eq 0 ] && echo PASS || echo "FAIL: $failures problem(s)"
 exit "$failures"
