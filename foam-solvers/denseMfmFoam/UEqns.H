@@ -12,7 +12,8 @@
 //     in each cell as the species' share of the mixture stress divergence:
 //         s_i div(mu_s (grad u_s + grad u_s^T - 2/3 div u_s I)) + r_i grad(lambda_s div u_s),
 //         s_i = mu_i/mu_s, r_i = lambda_i/lambda_s of the cell (sum_i s_i = sum_i r_i = 1),
-//         and the mass fraction w_i where the cell has no KTGF stress (below residualAlphaKtgf),
+//         and the mass fraction w_i where the cell has no KTGF stress (below residualAlphaKtgf)
+//         or with viscousStressShare massFraction (mfm-closures.md §8.4),
 //     with s_i mu_s grad U_i implicit (one species: s = r = 1, denseTfmFoam's terms).
 //     Why not div(tau_i) with mu_i interpolated to the faces: tau_i is built from u_s,
 //     not U_i, so it does not damp U_i; on the face between a cell rich in species i
@@ -86,8 +87,8 @@ forAll(Us, i)
                 massSum += models.density(k)*max(alphas[k][c], residualAlpha);
             }
             const scalar w = models.density(i)*max(alphas[i][c], residualAlpha)/massSum;
-            shareMu[c] = muS[c] > 0 ? muI[i][c]/muS[c] : w;
-            shareLambda[c] = lambdaS[c] != 0 ? lambdaI[i][c]/lambdaS[c] : w;
+            shareMu[c] = muS[c] > 0 && !models.viscousByMass() ? muI[i][c]/muS[c] : w;
+            shareLambda[c] = lambdaS[c] != 0 && !models.viscousByMass() ? lambdaI[i][c]/lambdaS[c] : w;
         }
         // s_i laplacian(mu_s, u_s) as s_i laplacian(mu_s, U_i) (implicit) plus
         // s_i laplacian(mu_s, u_s - U_i) (explicit).

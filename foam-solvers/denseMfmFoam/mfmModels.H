@@ -78,6 +78,7 @@ private:
 
     autoPtr<densePhase::frictionalPressure> friction_;
     bool frictionByMass_;         // P_f shared by mass fraction (default) or by number fraction
+    bool viscousByMass_;          // mixture viscous stress shared by mass fraction, not mu_i/mu_s
 
     mutable denseFoamModels::closureLimiter alphaLimiter_;
 
@@ -278,16 +279,17 @@ public:
         // every mixture stress outside the thermodynamic force in the diffusion force of
         // mfm-closures.md (6.3), so that it drives no relative motion; numberFraction, the share of
         // the kinetic pressure, was the earlier choice (it drives the small particles up a packed bed).
-        {
-            const word share = dict_.getOrDefault<word>("frictionalStressShare", "massFraction");
-            if (share != "massFraction" && share != "numberFraction")
-            {
-                FatalIOErrorInFunction(dict_)
-                    << "mfmProperties: frictionalStressShare " << share
-                    << " is unknown; valid values: massFraction, numberFraction" << exit(FatalIOError);
-            }
-            frictionByMass_ = share == "massFraction";
-        }
+        frictionByMass_ =
+            !densePhase::isSecondChoice(dict_, "mfmProperties", "frictionalStressShare", "massFraction", "numberFraction");
+        // Share of the mixture viscous stress among the species (mfm-closures.md §8.4: the split is
+        // not fixed at Navier-Stokes order, and tau_i = w_i tau_s is an acceptable alternative):
+        // kineticTheory, mu_i/mu_s and lambda_i/lambda_s of the cell; massFraction, w_i.  Above a
+        // packed bed the kinetic-theory share gives a trace species in a dilute cell up to 2.6
+        // times its mass share of the stress that the dense cell below transmits, and on the
+        // thesis grid with residualAlphaKtgf 1e-4 that relative motion grows about 1.5x per 20
+        // steps whatever the time step (docs/mfm.md); the mass-fraction share drives none.
+        viscousByMass_ =
+            densePhase::isSecondChoice(dict_, "mfmProperties", "viscousStressShare", "kineticTheory", "massFraction");
         if (friction_->viscous())
         {
             FatalIOErrorInFunction(dict_)
@@ -312,7 +314,9 @@ public:
             << ", sonineDiffusion " << options_.sonineDiffusion << nl
             << "    gas rho = " << rhoG_ << " kg/m3, mu = " << muG_ << " Pa s" << nl
             << "    frictionalPressure " << friction_->name() << ", shared by "
-            << (frictionByMass_ ? "mass fraction" : "number fraction") << nl << endl;
+            << (frictionByMass_ ? "mass fraction" : "number fraction") << nl
+            << "    viscous stress shared by " << (viscousByMass_ ? "mass fraction" : "kinetic theory (mu_i/mu_s)")
+            << nl << endl;
     }
 
 
@@ -334,6 +338,7 @@ public:
         bool compositionDependentPacking() const { return packing_ != packingModel::fixed; }
         const densePhase::frictionalPressure& friction() const { return *friction_; }
         bool frictionByMass() const { return frictionByMass_; }
+        bool viscousByMass() const { return viscousByMass_; }
         const denseFoamModels::closureLimiter& limiter() const { return alphaLimiter_; }
 
 

@@ -2,7 +2,7 @@
 if(NOT DENSEBED_HAVE_OPENFOAM)
   return()
 endif()
-foreach(_t conservation identical tfm maxPacking restart traceSpecies staticSegregation)
+foreach(_t conservation identical tfm maxPacking restart traceSpecies staticSegregation diluteViscousShare)
   add_test(NAME denseMfmFoam.${_t}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mfm.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${_t})
   set_tests_properties(denseMfmFoam.${_t} PROPERTIES LABELS "foam;mfm;solver"

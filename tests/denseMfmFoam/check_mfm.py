@@ -24,9 +24,14 @@ directory and check the written fields.  Usage: check_mfm.py <bin dir> <test>, t
                 (the default) |s| < 0.01; the number-fraction share (frictionalStressShare numberFraction, the
                 earlier choice) is run too and must give s > 0.5 (measured 0.977: the small particles were pushed
                 up by (x_i - w_i) grad P_f), so that the check can fail
+  diluteViscousShare  the ch2 bed on the thesis grid (45 x 120) with the thesis' KTGF threshold 1e-4, 0.02 s: with
+                viscousStressShare massFraction it reaches 0.02 s with every species speed below 0.1 m/s; the
+                kinetic-theory share (mu_i/mu_s) is run too and must exceed 1 m/s (a 1.5 mm trace in the dilute
+                cells just above the bed surface driven down, the 2.5 mm above it up), so that the check can fail
 Prints PASS or FAIL."""
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -263,6 +268,37 @@ def test_trace_species(bindir, work):
     return len(speeds) >= 1000 and max(speeds) < 3.0 and len(found) > 0
 
 
+def test_dilute_viscous_share(bindir, work):
+    """The ch2 bed on the thesis grid with the thesis' KTGF threshold 1e-4: with the viscous stress shared by
+    mass fraction the cells just above the bed surface stay calm; with the kinetic-theory share (mu_i/mu_s) a
+    1.5 mm trace there is driven down and the 2.5 mm above it up, growing about 1.5x per 20 steps (the
+    control: it must blow up, so the test can fail)."""
+    make_ch2 = os.path.join(HERE, "..", "..", "tutorials", "ch2-mfm-binary", "makeCase.py")
+    result = {}
+    for share in ("massFraction", "kineticTheory"):
+        case = os.path.join(work, share)
+        subprocess.run([sys.executable, make_ch2, case, "--nx", "45", "--ny", "120", "--endTime", "0.02", "--write", "0.02",
+                        "--residualAlphaKtgf", "1e-4", "--maxDeltaT", "5e-5", "--viscousShare", share],
+                       check=True, stdout=subprocess.DEVNULL)
+        for tool in ("blockMesh", "setFields"):
+            subprocess.run([tool], cwd=case, env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, check=True)
+        logPath = os.path.join(case, "log.denseMfmFoam")
+        with open(logPath, "w") as log:
+            r = subprocess.run([os.path.join(bindir, "denseMfmFoam")], cwd=case, env=ENV, stdout=log,
+                               stderr=subprocess.STDOUT, timeout=300)
+        speeds = log_values(logPath, "max|U.species| ")
+        text = open(logPath).read()
+        times = re.findall(r"^Time = (\S+)", text, re.M)
+        result[share] = (r.returncode, float(times[-1]) if times else 0.0, max(speeds) if speeds else float("nan"),
+                         "velocityLimit" in text)
+        print("%-13s exit %d at t = %.4g s after %d steps; largest species speed %.4g m/s%s"
+              % (share, r.returncode, result[share][1], len(speeds), result[share][2],
+                 " (stopped by the velocity limit)" if result[share][3] else ""))
+    mf, kt = result["massFraction"], result["kineticTheory"]
+    print("massFraction: must reach 0.02 s with species speeds below 0.1 m/s; kineticTheory: must exceed 1 m/s")
+    return mf[0] == 0 and mf[1] >= 0.02 - 1e-9 and mf[2] < 0.1 and kt[2] > 1.0
+
+
 def test_static_segregation(bindir, work):
     result = {}
     for share in ("massFraction", "numberFraction"):
@@ -285,7 +321,8 @@ def main():
     bindir, test = sys.argv[1], sys.argv[2]
     tests = {"conservation": test_conservation, "identical": test_identical, "tfm": test_tfm,
              "maxPacking": test_max_packing, "restart": test_restart, "traceSpecies": test_trace_species,
-             "staticSegregation": test_static_segregation}
+             "staticSegregation": test_static_segregation,
+             "diluteViscousShare": test_dilute_viscous_share}
     work = tempfile.mkdtemp(prefix="mfm-")
     try:
         ok = tests[test](bindir, work)

@@ -4,8 +4,10 @@
 (2526 kg/m3), background gas at U (1.20 m/s) with a 5% random fluctuation of the inlet velocity, Ergun/Wen-Yu drag,
 Ma-Ahmadi g0 with eps_max 0.60, restitution e.  Left/right walls: gas no-slip, particles free-slip; top:
 atmospheric pressure; front/back: 2-D (one cell, empty).
+With --solver denseTfmFoam it writes the same bed for the two-fluid model, one solids phase of the first species'
+diameter (the TFM side of the pseudo-bidisperse comparison, C2.1).
 Usage: makeCase.py <case dir> [--nx 45 --ny 120 --U 1.20 --e 0.97 --epsMax 0.60 --endTime 20 --alpha0 0.579
-       --small 0.25 --write 0.05 --species small:1.5e-3,large:2.5e-3]"""
+       --small 0.25 --write 0.05 --species small:1.5e-3,large:2.5e-3 --solver denseMfmFoam]"""
 import argparse
 import os
 import shutil
@@ -41,6 +43,13 @@ p.add_argument("--alphaMinFriction", type=float, default=None,
                     "0.50 it rested at 0.54, below its minimum fluidization: README)")
 p.add_argument("--frictionShare", choices=["massFraction", "numberFraction"], default="massFraction",
                help="share of the frictional normal stress among the species (docs/mfm.md)")
+p.add_argument("--viscousShare", choices=["kineticTheory", "massFraction"], default="kineticTheory",
+               help="share of the mixture viscous stress among the species (mfm-closures.md §8.4; docs/mfm.md)")
+p.add_argument("--identicalSpecies", type=int, default=1,
+               help="split the first species into this many identical species a, b, ... (the pseudo-bidisperse bed "
+                    "of C2.1 with 2; fractions --small and the rest shared equally)")
+p.add_argument("--solver", choices=["denseMfmFoam", "denseTfmFoam"], default="denseMfmFoam",
+               help="denseTfmFoam: one solids phase 'solids' of the first species' diameter, transported theta")
 a = p.parse_args()
 if a.alphaMinFriction is None:
     a.alphaMinFriction = a.epsMax - 0.01
@@ -48,6 +57,11 @@ if a.alpha0 is None:
     a.alpha0 = min(0.579, 0.965 * a.epsMax)
 
 species = [(s.split(":")[0], float(s.split(":")[1])) for s in a.species.split(",")]
+if a.identicalSpecies > 1:
+    species = [(chr(ord("a") + k), species[0][1]) for k in range(a.identicalSpecies)]
+tfm = a.solver == "denseTfmFoam"
+if tfm:
+    species = [("solids", species[0][1])]
 frac = [a.small] + [(1 - a.small) / (len(species) - 1)] * (len(species) - 1) if len(species) > 1 else [1.0]
 W, H, D = 0.15, 0.40, 0.15 / a.nx
 if os.path.exists(a.case):
@@ -103,12 +117,20 @@ field("0/p", "volScalarField", "[1 -1 -2 0 0 0 0]", "uniform 0",
       [("inlet", "type fixedFluxPressure; value uniform 0;"), ("outlet", "type fixedValue; value uniform 0;"),
        ("walls", "type fixedFluxPressure; value uniform 0;"), fb])
 m0 = 2526 * 3.141592653589793 * species[0][1] ** 3 / 6
-field("0/Theta", "volScalarField", "[1 2 -2 0 0 0 0]", "uniform %.12g" % (m0 * 1e-4),
+# theta0 = 1e-4 m2/s2; the MFM's mixture temperature is in J (m theta), the TFM's in m2/s2
+field("0/Theta", "volScalarField", "[0 2 -2 0 0 0 0]" if tfm else "[1 2 -2 0 0 0 0]",
+      "uniform %.12g" % (1e-4 if tfm else m0 * 1e-4),
       [("inlet", "type zeroGradient;"), ("outlet", "type zeroGradient;"), ("walls", "type zeroGradient;"), fb])
 
 write("constant/g", header("uniformDimensionedVectorField", "g") + "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n")
-write("constant/mfmProperties", header("dictionary", "mfmProperties") + "species\n{\n" +
-      "".join("    %s { diameter %.12g; density 2526; }\n" % (n, d) for n, d in species) + "}\n" +
+if tfm:
+    props = header("dictionary", "tfmProperties") + "granularTemperature transport;\n" + \
+        "particles { diameter %.12g; density 2526; }\n" % species[0][1]
+else:
+    props = header("dictionary", "mfmProperties") + "species\n{\n" + \
+        "".join("    %s { diameter %.12g; density 2526; }\n" % (n, d) for n, d in species) + "}\n"
+shareLine = "" if tfm else "frictionalStressShare %s;\nviscousStressShare  %s;\n" % (a.frictionShare, a.viscousShare)
+write("constant/" + ("tfmProperties" if tfm else "mfmProperties"), props +
       """dragModel           ErgunWenYu;
 radialDistribution  MaAhmadi;
 maxPacking          %.12g;
@@ -120,11 +142,10 @@ gas { density 1.2; viscosity 1.8e-5; }
 // at eps_g = 0.41, next to the thesis' eps_mf = 0.40 (README, "Why the bed segregates within seconds").
 frictionalPressure  %s;
 JohnsonJacksonCoeffs { Fr 0.05; eta 2; p 5; alphaMinFriction %.12g; }
-frictionalStressShare %s;
-// thesis: no particle-particle interaction below 0.01%% solids (L2867-2877); 1%% here by default (README)
+%s// thesis: no particle-particle interaction below 0.01%% solids (L2867-2877); 1%% here by default (README)
 residualAlphaKtgf   %.12g;
-""" % (a.epsMax, a.e, a.friction, a.alphaMinFriction, a.frictionShare, a.residualAlphaKtgf))
-write("system/controlDict", header("dictionary", "controlDict") + """application     denseMfmFoam;
+""" % (a.epsMax, a.e, a.friction, a.alphaMinFriction, shareLine, a.residualAlphaKtgf))
+write("system/controlDict", header("dictionary", "controlDict") + """application     %s;
 startFrom       latestTime;
 startTime       0;
 stopAt          endTime;
@@ -142,7 +163,7 @@ writePrecision  12;
 timeFormat      general;
 timePrecision   6;
 runTimeModifiable false;
-""" % (a.endTime, a.maxDeltaT, a.write, a.series))
+""" % (a.solver, a.endTime, a.maxDeltaT, a.write, a.series))
 div = "".join("    div(phi.%s,alpha.%s) Gauss vanLeer;\n    div(alphaPhi.%s,U.%s) Gauss upwind;\n"
               "    div(stress.%s) Gauss linear;\n" % ((n,) * 5) for n, _ in species)
 write("system/fvSchemes", header("dictionary", "fvSchemes") + """ddtSchemes      { default Euler; }
@@ -151,13 +172,13 @@ divSchemes
 {
     default none;
 %s    div(alphaPhi.gas,U.gas) Gauss upwind;
-    div(nPhi,Theta) Gauss upwind;
+    %s Gauss upwind;
     div(stress.gas) Gauss linear;
 }
 laplacianSchemes { default Gauss linear corrected; }
 interpolationSchemes { default linear; }
 snGradSchemes   { default corrected; }
-""" % div)
+""" % (div, "div(alphaPhi.solids,Theta)" if tfm else "div(nPhi,Theta)"))
 write("system/fvSolution", header("dictionary", "fvSolution") + """solvers
 {
     "alpha.*" { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0; nLimiterIter 3; }

@@ -39,6 +39,26 @@ inline T positiveEntry(const dictionary& d, const word& file, const word& key)
     return v;
 }
 
+//- key in d, one of the two words first (the default) and second; file names the dictionary
+inline bool isSecondChoice
+(
+    const dictionary& d,
+    const word& file,
+    const word& key,
+    const word& first,
+    const word& second
+)
+{
+    const word v = d.getOrDefault<word>(key, first);
+    if (v != first && v != second)
+    {
+        FatalIOErrorInFunction(d)
+            << file << ": " << key << " " << v << " is unknown; valid values: " << first << ", " << second
+            << exit(FatalIOError);
+    }
+    return v == second;
+}
+
 //- The drag law named by dragModel; false for "none" (no gas-solids coupling)
 inline bool selectDragLaw
 (
