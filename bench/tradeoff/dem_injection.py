@@ -37,6 +37,8 @@ import time
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
+sys.path.insert(0, here)
+import pareto  # noqa: E402
 tut = os.path.join(root, "tutorials/ch4-bubble-dem")
 ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 ap.add_argument("--velocity", type=float, default=10.0)
@@ -96,18 +98,12 @@ SETTINGS = [
 ]
 names = [s["name"] for s in SETTINGS]
 only = [n for n in a.only.split(",") if n]
-for n in only:
-    if n not in names:
-        sys.exit(f"--only: unknown setting '{n}' (known: {', '.join(names)})")
+pareto.check_only(only, names)
 os.makedirs(a.work, exist_ok=True)
 os.makedirs(a.out, exist_ok=True)
 
 
-def sh(cmd, cwd=None):
-    r = subprocess.run(["bash", "-c", cmd], cwd=cwd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"failed ({cwd}): {cmd}\n{r.stdout[-1500:]}{r.stderr[-1500:]}")
-    return r.stdout
+sh = pareto.sh
 
 
 def configure(case, s, start, end, writesteps, framesteps):

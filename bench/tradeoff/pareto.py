@@ -1,6 +1,33 @@
-"""Shared output of the run-time-against-error sweeps in bench/tradeoff (issue 9 §1): errors against the
-reference, the recommended setting (the cheapest within the tolerance on every quantity) and the Pareto plot."""
+"""Shared parts of the run-time-against-error sweeps in bench/tradeoff (issue 9 §1): the --only check, a shell
+step that stops the sweep on failure, errors against the reference, the recommended setting (the cheapest
+within the tolerance on every quantity), the CSV table and the Pareto plot."""
+import csv
 import os
+import subprocess
+import sys
+
+
+def check_only(only, names):
+    """Stops with the known names if --only names a setting that does not exist."""
+    for n in only:
+        if n not in names:
+            sys.exit(f"--only: unknown setting '{n}' (known: {', '.join(names)})")
+
+
+def sh(cmd, cwd=None):
+    """bash -c cmd; stops the sweep with the command's output if it fails; returns its stdout."""
+    r = subprocess.run(["bash", "-c", cmd], cwd=cwd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"failed ({cwd}): {cmd}\n{r.stdout[-1500:]}{r.stderr[-1500:]}")
+    return r.stdout
+
+
+def write_csv(path, keys, rows):
+    """The rows (dicts) as a CSV table with the columns keys (other entries left out)."""
+    with open(path, "w") as f:
+        w = csv.DictWriter(f, keys, extrasaction="ignore", lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
 
 
 def relative_errors(rows, ref, quantities, cost="cpu[s]"):

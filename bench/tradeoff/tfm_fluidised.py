@@ -156,10 +156,7 @@ best_scatter = min(scatter_ok, key=lambda r: r["cpu[s]"]) if scatter_ok else Non
 keys = ["grid", "cells", "factor", "dt[s]", "cpu[s]", "speedup", "ok", "bounded", "t_end[s]", *QUANTITIES,
         *("err_" + q.split("[")[0] for q in QUANTITIES), "err_max", "dp_std_halves[Pa]", "f_dp_halves[Hz]",
         "spread_dp_std", "spread_f_dp", "within_scatter"]
-with open(os.path.join(a.out, "tfm_fluidised.csv"), "w") as f:
-    w = csv.DictWriter(f, keys, extrasaction="ignore", lineterminator="\n")
-    w.writeheader()
-    w.writerows(rows)
+pareto.write_csv(os.path.join(a.out, "tfm_fluidised.csv"), keys, rows)
 with open(os.path.join(a.out, "tfm_fluidised_series.csv"), "w") as f:
     f.write("setting,t_s,dp_Pa\n")
     for r in rows:
