@@ -235,7 +235,8 @@ int DemBridge::rank() const {
 void DemBridge::evolve(int steps) {
     // A full set-up every flow step: the forces of the first half kick are those of the new gas field
     // (not the last sub-cycle's), and a run resumed from a restart file does exactly what the
-    // uninterrupted run did. It costs about one DEM step per sub-cycle.
+    // uninterrupted run did. It costs about ten DEM steps of a 1,500-particle bed per flow step, 64% of the
+    // Case D quick bed's DEM time ("run N pre no" is not a drop-in saving: docs/benchmarks.md, Case D).
     char line[64];
     std::snprintf(line, sizeof line, "run %d post no", steps);
     command(line);
