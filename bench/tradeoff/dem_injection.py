@@ -68,9 +68,7 @@ RAMP = 1e-4          # the orifice goes from U_mf to U_o over this time (the ref
 
 
 def setting(name, knob, value, **kw):
-    s = dict(REF, name=name, knob=knob, value=value)
-    s.update(kw)
-    return s
+    return pareto.setting(REF, name, knob, value, **kw)
 
 
 # Order: reference first, then the cheap settings, the dearer ones last (an interrupted sweep keeps the most).

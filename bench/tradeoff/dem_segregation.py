@@ -61,9 +61,7 @@ QUANTITIES = ["s_end", "s_mean", "h_small[m]", "h_large[m]"]
 
 
 def setting(name, knob, value, **kw):
-    s = dict(REF, name=name, knob=knob, value=value)
-    s.update(kw)
-    return s
+    return pareto.setting(REF, name, knob, value, **kw)
 
 
 # Reference and scatter first, then the cheap settings, the dearer ones last (an interrupted sweep keeps the most).

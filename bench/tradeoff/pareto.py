@@ -7,6 +7,13 @@ import subprocess
 import sys
 
 
+def setting(ref, name, knob, value, **changes):
+    """One setting of a sweep: the reference's knob values with `changes`, named and described."""
+    s = dict(ref, name=name, knob=knob, value=value)
+    s.update(changes)
+    return s
+
+
 def check_only(only, names):
     """Stops with the known names if --only names a setting that does not exist."""
     for n in only:
