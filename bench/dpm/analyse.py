@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Analysis of the DPMFoam vs denseDemFoam Goldschmidt benchmark (bench/dpm/README.md).
 
-  analyse.py RUN OUT [--window T0 T1] [--reuse-dpm DIR]
+  analyse.py RUN OUT [--window T0 T1] [--reuse-dpm DIR] [--long-window T0 T1]
 
 --reuse-dpm DIR: where RUN has no dpm/ case (DPMFoam costs about 6 CPU-hours per 0.5 s, so it is not rerun
 for every denseDemFoam change), DPMFoam's h_bed and dp series come from DIR/series_dpm.csv and its cost
@@ -99,6 +99,28 @@ def log_times(log):
     return out
 
 
+def chunked_log_times(case, solver):
+    """log_times over log.<solver> or, for a run made in restarted chunks, log.<solver>.0, .1, ...: each
+    chunk's ExecutionTime and ClockTime start again at 0, so every chunk is offset by the totals before it
+    (a chunk's steps after its last write are repeated by the next one and counted once, from that one)."""
+    single = os.path.join(case, "log." + solver)
+    chunks = sorted(glob.glob(single + ".[0-9]*"), key=lambda f: int(f.rsplit(".", 1)[1]))
+    chunks = [f for f in chunks if not f.endswith(".time")]
+    if not chunks:
+        return log_times(single)
+    out, cpu0, wall0 = [], 0.0, 0.0
+    for f in chunks:
+        tim = log_times(f)
+        if not tim:
+            continue
+        while out and out[-1][0] >= tim[0][0] - 1e-12:   # the steps this chunk repeats
+            out.pop()
+        if out:
+            cpu0, wall0 = out[-1][1], out[-1][2]
+        out += [(t, c + cpu0, w + wall0) for t, c, w in tim]
+    return out
+
+
 def rate(tim, t0, t1):
     """CPU and wall seconds per simulated second between the log entries nearest t0 and t1."""
     sel = [r for r in tim if t0 - 1e-9 <= r[0] <= t1 + 1e-9]
@@ -137,12 +159,11 @@ def main():
             reused_cost = next(r for r in csv.DictReader(f) if r["case"] == "dpm")
         cases.append(dict(name="dpm", solver="DPMFoam", tim=[], dp=dp, h=h, tend=float(reused_cost["t_end_s"])))
     for name, solver in (("dpm", "DPMFoam"), ("dem", "denseDemFoam"), ("dem_dt2e-5", "denseDemFoam"),
-                         ("dem_long", "denseDemFoam"), ("dem_lattice", "denseDemFoam")):
+                         ("dpm_long", "DPMFoam"), ("dem_long", "denseDemFoam"), ("dem_lattice", "denseDemFoam")):
         c = os.path.join(run, name)
         if not os.path.isdir(c):
             continue
-        log = os.path.join(c, "log." + solver)
-        tim = log_times(log)
+        tim = chunked_log_times(c, solver)
         p = read_fo(c)
         dp = [(t, (v * RHO_G if solver == "DPMFoam" else v)) for t, v in p]   # DPMFoam p is p/rho
         h = dpm_heights(c) if solver == "DPMFoam" else dem_heights(c)
@@ -151,12 +172,26 @@ def main():
     if not cases:
         sys.exit("analyse.py: no case in " + run)
     # common window: second half of the shortest run (all runs start at t = 0)
-    OWN = ("dem_long", "dem_lattice")     # denseDemFoam alone: each averaged over its own second half
+    # dem_long and dem_lattice alone: each averaged over its own second half. With dpm_long (DPMFoam's
+    # long run, made in restarted chunks) dpm_long and dem_long share a window instead: --long-window T0 T1,
+    # or the second half of the time both reached.
+    OWN = ("dpm_long", "dem_long", "dem_lattice")
     tcommon = min(c["tend"] for c in cases if c["name"] not in OWN)
     w0, w1 = win if win else (0.5 * tcommon, tcommon)
+    longs = {c["name"]: c for c in cases if c["name"] in ("dpm_long", "dem_long")}
+    lwin = None
+    if len(longs) == 2:
+        lt = min(c["tend"] for c in longs.values())
+        if "--long-window" in args:
+            i = args.index("--long-window")
+            lwin = (float(args[i + 1]), min(float(args[i + 2]), lt))
+        else:
+            lwin = (0.5 * lt, lt)
     rows = []
     for c in cases:
-        if c["name"] in OWN:          # its own window: the second half of its run
+        if lwin and c["name"] in longs:
+            cw0, cw1 = lwin
+        elif c["name"] in OWN:          # its own window: the second half of its run
             cw0, cw1 = 0.5 * c["tend"], c["tend"]
         else:
             cw0, cw1 = w0, w1
@@ -187,15 +222,18 @@ def main():
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
     byname = {r["case"]: r for r in rows}
-    if "dpm" in byname and "dem" in byname:
-        a, b = byname["dpm"], byname["dem"]
-        print(f"window {w0:g}-{w1:g} s")
+    def compare(title, a, b):
+        print(title)
         for k in ("cpu_s_per_sim_s", "wall_s_per_sim_s"):
             print(f"  speed-up ({k}): {a[k] / b[k]:.2f}x")
         print(f"  h_bed: DPMFoam {a['h_bed_m']:.4f} m, denseDemFoam {b['h_bed_m']:.4f} m "
               f"({100 * (b['h_bed_m'] / a['h_bed_m'] - 1):+.1f}%)")
         print(f"  dp:    DPMFoam {a['dp_Pa']:.1f} Pa, denseDemFoam {b['dp_Pa']:.1f} Pa "
               f"({100 * (b['dp_Pa'] / a['dp_Pa'] - 1):+.1f}%)")
+    if "dpm" in byname and "dem" in byname:
+        compare(f"window {w0:g}-{w1:g} s", byname["dpm"], byname["dem"])
+    if lwin:
+        compare(f"long runs, window {lwin[0]:g}-{lwin[1]:g} s", byname["dpm_long"], byname["dem_long"])
     for r in rows:
         print(r)
     try:
@@ -209,7 +247,7 @@ def main():
     for col, sel in ((0, [c for c in cases if c["name"] not in OWN]), (1, cases)):
       for c in sel:
         lab = c["solver"] + {"dpm": "", "dem": "", "dem_dt2e-5": " (flow step 2e-5 s)",
-                             "dem_long": " (long run)",
+                             "dem_long": " (long run)", "dpm_long": " (long run)",
                              "dem_lattice": " (tutorial lattice start)"}[c["name"]]
         if c["h"]:
             ax[0][col].plot([t for t, _, _ in c["h"]], [x for _, x, _ in c["h"]], label=lab)
@@ -225,8 +263,10 @@ def main():
             ax[r][col].legend(fontsize=7)
     for r in (0, 1):
         ax[r][0].axvspan(w0, w1, color="0.9")
+        if lwin:
+            ax[r][1].axvspan(lwin[0], lwin[1], color="0.9")
     ax[0][0].set_title("common window (shaded: averaging window)", fontsize=9)
-    ax[0][1].set_title("with the longer denseDemFoam runs", fontsize=9)
+    ax[0][1].set_title("the long runs" + (" (shaded: the common window of the two long runs)" if lwin else ""), fontsize=9)
     fig.suptitle("Goldschmidt bed, 24,750 x 2.5 mm glass, U = 1.875 m/s (settled start at rest unless noted)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "dpm_comparison.png"), dpi=120)

@@ -2,7 +2,9 @@
 """Cases for the DPMFoam (Goldschmidt) vs denseDemFoam benchmark (bench/dpm/README.md).
 
   make_cases.py settle RUN      LIGGGHTS-only settling of the tutorial's 24,750-parcel lattice (no gas)
-  make_cases.py dpm RUN T       DPMFoam case: the Debian tutorial, parcels started from the settled bed
+  make_cases.py dpm RUN T [--name NAME] [--write-interval W] [--cloud-interval C]
+                                DPMFoam case: the Debian tutorial, parcels started from the settled bed;
+                                W: restart time directories every W s (last 3 kept), C: parcel output
   make_cases.py dem RUN T [--flow-step DT] [--name NAME] [--start settled|lattice]
                                 denseDemFoam case: the same bed, domain, mesh, inlet and particles
 
@@ -32,6 +34,10 @@ MU_PP, MU_PW = 0.10, 0.09
 # denseDemFoam: linear spring with the Hertz contact time at 1 m/s (README: kn 1.0e4 N/m, t_c 1.0e-4 s)
 KN = 1.0e4
 KN_W = 1.5e4                       # particle-wall: Hertz wall contact time at 1 m/s (1.17e-4 s)
+# front/back (x): DPMFoam reflects a parcel's centre at the symmetry plane at once; a stiffer spring keeps
+# an impact's overlap inside the 50 um margin (1.5e4 let one reach 111 um at 0.42 s; 1e5: 43 um by
+# delta ~ v sqrt(m/k)), contact time 4.5e-5 s = 9 DEM steps
+KN_XW = 1e5
 ET = 0.97                          # tangential: DPMFoam's etaT = etaN, as lightly damped as the normal
 DT_DEM = 5e-6
 DT_FLOW_DPM = 2e-5                 # tutorial deltaT
@@ -154,10 +160,12 @@ write_dump all custom settled.dump id x y z vx vy vz radius modify sort id
 
 
 # ----------------------------------------------------------------------------------------------------
-def make_dpm(run, T):
+def make_dpm(run, T, name="dpm", write_every=None, cloud_every=0.001):
     """The Debian tutorial as it is, except: parcels start from the settled bed, endTime T, output for
-    the analysis (inlet-face pressure every step, parcel positions every 1 ms through vtkCloud)."""
-    d = os.path.join(run, "dpm")
+    the analysis (inlet-face pressure every 5 steps, parcel positions every cloud_every s through
+    vtkCloud). write_every: time directories (restart points: the tutorial's startFrom latestTime resumes
+    from the newest) every write_every s, the last 3 kept; default one at T."""
+    d = os.path.join(run, name)
     if os.path.exists(d):
         shutil.rmtree(d)
     shutil.copytree(tutorial(), d)
@@ -172,7 +180,9 @@ def make_dpm(run, T):
     cd = os.path.join(d, "system", "controlDict")
     txt = open(cd).read()
     txt = re.sub(r"\nendTime\s+[^;]+;", f"\nendTime         {T:g};", txt)
-    txt = re.sub(r"\nwriteInterval\s+[^;]+;", f"\nwriteInterval   {T:g};", txt)
+    txt = re.sub(r"\nwriteInterval\s+[^;]+;", f"\nwriteInterval   {(write_every or T):g};", txt)
+    if write_every:
+        txt = re.sub(r"\npurgeWrite\s+[^;]+;", "\npurgeWrite      3;", txt)
     txt = re.sub(r"^// \*+ //\s*$", "", txt, flags=re.M).rstrip() + "\n"
     txt += """
 functions
@@ -187,10 +197,10 @@ functions
         fields          (d);
         format          ascii;
         writeControl    adjustableRunTime;
-        writeInterval   0.001;
+        writeInterval   %g;
     }
 }
-"""
+""" % cloud_every
     write(cd, txt)
 
 
@@ -337,7 +347,7 @@ pair_style gran/springdashpot
 pair_coeff * *
 timestep {DT_DEM:g}
 fix grav all gravity 9.81 vector 0 0 -1
-fix xwalls all wall/pseudo2d axis x lo {-xw} hi {xw} kn {KN_W:g} en {EN_PW} et {ET} friction {MU_PW}
+fix xwalls all wall/pseudo2d axis x lo {-xw} hi {xw} kn {KN_XW:g} en {EN_PW} et {ET} friction {MU_PW}
 fix ywalls all wall/pseudo2d axis y lo {Y0} hi {Y1} kn {KN_W:g} en {EN_PW} et {ET} friction {MU_PW}
 fix zwalls all wall/pseudo2d axis z lo {Z0} hi {Z1} kn {KN_W:g} en {EN_PW} et {ET} friction {MU_PW}
 fix integr all nve/sphere
@@ -354,7 +364,10 @@ if __name__ == "__main__":
     if what == "settle":
         make_settle(run)
     elif what == "dpm":
-        make_dpm(run, float(sys.argv[3]))
+        a = sys.argv[4:]
+        opt = lambda k, dflt: type(dflt)(a[a.index(k) + 1]) if k in a else dflt
+        make_dpm(run, float(sys.argv[3]), opt("--name", "dpm"), opt("--write-interval", 0.0) or None,
+                 opt("--cloud-interval", 0.001))
     elif what == "dem":
         a = sys.argv[4:]
         dt = float(a[a.index("--flow-step") + 1]) if "--flow-step" in a else DT_FLOW_DEM

@@ -25,6 +25,7 @@ Description
 #include "pimpleControl.H"
 #include "cfdDemCoupling.H"
 #include "fluxReconstruction.H"
+#include "fixedFluxPressureFvPatchScalarField.H"
 
 int main(int argc, char *argv[])
 {

@@ -21,8 +21,9 @@ reconstructPar, the gas (OpenFOAM) and the particles (LIGGGHTS `processors`) cut
   idealGas-binary: the diffused-binary case with equationOfState idealGas at 101325 Pa (each particle's
   drag gets its cells' gas density, sent back with the Sauter mean):
     gas-y/dem-x
-  conservative: divided, momentumExchange conservative (the drag force frozen over the sub-cycle from the
-  mapped K and v; docs/cfd-dem.md):
+  conservative: divided, momentumExchange conservative, the solver's default (the drag force frozen over
+  the sub-cycle from the mapped K and v; docs/cfd-dem.md); every other variant names semiImplicit in the
+  case, the mode its tolerances were measured with:
     gas-x/dem-y
   limiter: divided, minVoidFraction 0.6, so that the overfull-cell limiter acts in the bed:
     gas-x/dem-y   in parallel it redistributes inside each processor's cells (not across a processor face),
@@ -107,7 +108,7 @@ def make_variant(case, variant):
             with open(pfile, "w") as f:
                 f.write(text.replace("uniform 0;", "uniform 101325;"))
     elif variant == "conservative":
-        edit(props, "minVoidFraction     0.3;", "minVoidFraction     0.3;\nmomentumExchange    conservative;")
+        edit(props, "momentumExchange    semiImplicit;", "momentumExchange    conservative;")
     elif variant == "limiter":
         edit(props, "minVoidFraction     0.3;", "minVoidFraction     0.6;")
         edit(os.path.join(case, "system", "controlDict"), "purgeWrite      0;", "purgeWrite      1;")

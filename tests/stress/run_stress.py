@@ -472,6 +472,10 @@ def check_fields(case, solver, names):
             if not os.path.isfile(fp):
                 continue
             text = open(fp, errors="replace").read()
+            if "\x00" in text:
+                # binary (liggghts.restart): its bytes can spell 'INF' by chance (one did, at byte 510,783);
+                # the same state is checked as text in particles.dump of the same time directory
+                continue
             if f == "particles.dump":
                 body = text.split("ITEM: ATOMS", 1)[-1].split("\n", 1)[-1]
             else:

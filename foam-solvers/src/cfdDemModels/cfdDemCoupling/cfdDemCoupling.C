@@ -297,7 +297,7 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
     drag.gasDensity = gasDensity_;
     drag.gasViscosity = gasViscosity_;
     {
-        const word exchange(dict_.getOrDefault<word>("momentumExchange", "semiImplicit"));
+        const word exchange(dict_.getOrDefault<word>("momentumExchange", "conservative"));
         if (exchange != "conservative" && exchange != "semiImplicit")
         {
             FatalIOErrorInFunction(dict_)

@@ -16,7 +16,7 @@ Description
         temperature         293.15;        // [K] (idealGas; isothermal)
         gasViscosity        1.8e-5;        // [Pa s]
         minVoidFraction     0.3;           // below it solids are moved to neighbours
-        momentumExchange    semiImplicit;  // semiImplicit | conservative (docs/cfd-dem.md)
+        momentumExchange    conservative;  // conservative (default) | semiImplicit (docs/cfd-dem.md)
 
     equationOfState idealGas (models.md §2.1, the thesis gas): rho_g = p M/(R T)
     with p the absolute pressure (0/p in Pa, e.g. 101325 at the outlet),
