@@ -15,8 +15,10 @@
 #include "styles/fix_drag_dense.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "input.h"
+#include "integrate.h"
 #include "lammps.h"
 #include "modify.h"
 #include "update.h"
@@ -189,6 +191,11 @@ DemBridge::DemBridge(MPI_Comm comm, const std::string& script, const std::string
 DemBridge::~DemBridge() { delete lmp_; }
 
 void DemBridge::command(const std::string& line) {
+    fullSetup_ = true;   // the command may change a style, the atoms or the box: the next run sets all up again
+    run(line);
+}
+
+void DemBridge::run(const std::string& line) {
     InsideLiggghts guard("running the LIGGGHTS command '" + line + "' on the DEM of the input script '" + activeScript + "'");
     lmp_->input->one(line.c_str());
 }
@@ -233,13 +240,42 @@ int DemBridge::rank() const {
 }
 
 void DemBridge::evolve(int steps) {
-    // A full set-up every flow step: the forces of the first half kick are those of the new gas field
-    // (not the last sub-cycle's), and a run resumed from a restart file does exactly what the
-    // uninterrupted run did. It costs about ten DEM steps of a 1,500-particle bed per flow step, 64% of the
-    // Case D quick bed's DEM time ("run N pre no" is not a drop-in saving: docs/benchmarks.md, Case D).
+    // Every run starts with the forces of its first half kick evaluated anew, so that they see the new gas
+    // field (the drag fix's setup()). A full LIGGGHTS set-up (lmp->init(), box, ghosts, sort, neighbour
+    // lists, forces) costs about ten DEM steps of a 1,500-particle bed. It is needed only on the first run
+    // and after a command between runs (a write_restart or dump included, so that a run resumed from a
+    // restart file repeats the uninterrupted one bit for bit). Otherwise only the forces are evaluated
+    // (Verlet::setup_minimal(0): pair forces without a contact-history update, then every fix's setup()),
+    // and the run goes on from there ("pre no"). "run N pre no" alone would skip the force evaluation
+    // and start with the last sub-cycle's forces (docs/benchmarks.md, Case D).
     char line[64];
-    std::snprintf(line, sizeof line, "run %d post no", steps);
-    command(line);
+    LAMMPS_NS::Update* update = lmp_->update;
+    if (fullSetup_ || setupMode_ == DemSetup::full || update->first_update == 0) {
+        std::snprintf(line, sizeof line, "run %d post no", steps);
+        run(line);
+        ++fullSetups_;
+    } else {
+        // the run's step window as Run::command sets it, which the fixes' setup() reads (drag/dense: the
+        // duration of its frozen drag and the step of the last half kick)
+        update->whichflag = 1;
+        update->nsteps = steps;
+        update->firststep = update->ntimestep;
+        update->laststep = update->ntimestep + steps;
+        update->beginstep = update->firststep;
+        update->endstep = update->laststep;
+        {
+            InsideLiggghts guard("evaluating the forces before a run on the DEM of the input script '" + activeScript + "'");
+            // the ghosts hold the velocities of the last step's half kick: bring them to the owners'
+            // full-step values first, as a full set-up's new ghosts would be (the dashpots of pairs
+            // across a rank boundary read them)
+            lmp_->comm->forward_comm();
+            update->integrate->setup_minimal(0);
+        }
+        std::snprintf(line, sizeof line, "run %d pre no post no", steps);
+        run(line);
+        ++minimalSetups_;
+    }
+    fullSetup_ = false;
 }
 
 ExchangeReport DemBridge::exchangeReport() {

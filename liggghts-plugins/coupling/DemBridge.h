@@ -54,8 +54,14 @@ public:
     // fix, as the exact drag update requires); the coupling fills its per-atom gas values (gasAtParticles).
     void addDrag(const DragSettings& settings);
 
-    // Advances the DEM `steps` steps with the gas field frozen.
+    // Advances the DEM `steps` steps with the gas field frozen. DemSetup::minimal (the default): a full
+    // LIGGGHTS set-up only on the first run and after a command(), else only the forces are evaluated anew
+    // before the run; DemSetup::full: a full set-up before every run (the behaviour before 22 December).
+    enum class DemSetup { minimal, full };
+    void setDemSetup(DemSetup mode) { setupMode_ = mode; }
     void evolve(int steps);
+    long fullSetups() const { return fullSetups_; }        // runs that began with a full set-up
+    long minimalSetups() const { return minimalSetups_; }  // runs that began with the forces only
 
     // The drag impulse and (conservative) the frozen/semi-implicit split of the last evolve(). Collective.
     ExchangeReport exchangeReport();
@@ -96,7 +102,12 @@ private:
     // Runs commandBefore + temporary name + commandAfter, then renames the temporary file to `path`.
     void writeComplete(const std::string& path, const std::string& commandBefore, const std::string& commandAfter);
 
+    void run(const std::string& line);   // as command(), without asking the next run for a full set-up
+
     LAMMPS_NS::LAMMPS* lmp_ = nullptr;
+    bool fullSetup_ = true;
+    DemSetup setupMode_ = DemSetup::minimal;
+    long fullSetups_ = 0, minimalSetups_ = 0;
     LAMMPS_NS::FixDragDense* drag_ = nullptr;
 };
 

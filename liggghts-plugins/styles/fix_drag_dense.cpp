@@ -1,6 +1,7 @@
 #include "styles/fix_drag_dense.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <exception>
@@ -11,6 +12,7 @@
 #include "support/ArgReader.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "memory.h"
 #include "modify.h"
@@ -181,7 +183,7 @@ void FixDragDense::applyDrag(double h, double kick, bool freeze) {
 
     localTotal_[0] = localTotal_[1] = localTotal_[2] = 0.0;
     ++evaluations_;
-    int i = 0;
+    int i = nlocal;   // an error before the particle loop names no particle
     try {
         const cfd::GasFieldView gas = provider_->fields(particles);
         if (nlocal > 0 && !(gas.velocity.known() && gas.voidFraction.known() && gas.pressureGradient.known() &&
@@ -258,6 +260,14 @@ void FixDragDense::applyDrag(double h, double kick, bool freeze) {
         msg << labelOf(id) << ": model " << law_.name << ", gas field '" << provider_->describe() << "'";
         if (i < nlocal) msg << ", particle " << tag[i];
         msg << ": " << e.what();
+        // error->one prints only to the screen, which the coupled DEM has off, and then aborts: the message
+        // goes to the terminal and the LIGGGHTS log first.
+        std::fprintf(stderr, "ERROR on proc %d: %s\n", comm->me, msg.str().c_str());
+        std::fflush(stderr);
+        if (logfile) {
+            std::fprintf(logfile, "ERROR on proc %d: %s\n", comm->me, msg.str().c_str());
+            std::fflush(logfile);
+        }
         error->one(FLERR, msg.str().c_str());
     }
 }
@@ -409,8 +419,14 @@ cfd::GasFieldView FixDragDense::AtomGasProvider::fields(const cfd::ParticleView&
     if (static_cast<double>(f.atom->natoms) != f.filledAtoms_) {
         std::ostringstream msg;
         msg << "the gas values were filled for " << static_cast<long>(f.filledAtoms_) << " particles, the DEM now has "
-            << static_cast<long>(f.atom->natoms) << ": particles created or deleted inside a flow step (insert "
-            << "or delete them between flow steps, or none while coupled)";
+            << static_cast<long>(f.atom->natoms) << ": ";
+        if (static_cast<double>(f.atom->natoms) < f.filledAtoms_)
+            msg << "particles left the DEM box inside a flow step (they went through a wall, which can happen when "
+                << "particles are created overlapping or the DEM step is too long for the impacts), or a fix deleted "
+                << "them. Remedy: create the particles inside the mesh without overlap, a smaller DEM time step, or "
+                << "delete particles only between flow steps";
+        else
+            msg << "particles created inside a flow step. Remedy: insert them between flow steps, or none while coupled";
         throw denseBed::ClosureError(msg.str());
     }
     for (std::size_t i = 0; i < particles.count; ++i)

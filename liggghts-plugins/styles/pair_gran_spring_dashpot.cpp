@@ -186,6 +186,10 @@ void PairGranSpringDashpot::compute_force(int eflag, int vflag, int /*addflag*/)
     const int* numneigh = list->numneigh;
     int** firstneigh = list->firstneigh;
     double** firstHistory = listgranhistory ? listgranhistory->firstdouble : nullptr;
+    // Contact flags: FixContactHistory::pre_exchange carries a pair's history through a neighbour-list
+    // build only if its flag is set, as LIGGGHTS' own contact models do (normal_model_*.h). Without it
+    // the tangential displacement restarted at every build and every full run set-up.
+    int** firstContactFlag = listgranhistory ? listgranhistory->firstneigh : nullptr;
     const int stride = dnum();
 
     for (int ii = 0; ii < inum; ++ii) {
@@ -193,6 +197,7 @@ void PairGranSpringDashpot::compute_force(int eflag, int vflag, int /*addflag*/)
         const int itype = type[i];
         const double ri = radius[i];
         double* historyOfI = firstHistory ? firstHistory[i] : nullptr;
+        int* contactFlagOfI = firstContactFlag ? firstContactFlag[i] : nullptr;
         const int* jlist = firstneigh[i];
         for (int jj = 0; jj < numneigh[i]; ++jj) {
             const int j = jlist[jj] & NEIGHMASK;
@@ -204,8 +209,10 @@ void PairGranSpringDashpot::compute_force(int eflag, int vflag, int /*addflag*/)
             const double radsum = ri + rj;
             if (rsq >= radsum * radsum) {  // no contact: the tangential displacement restarts (T1-2)
                 if (deltaT) deltaT[0] = deltaT[1] = deltaT[2] = 0.0;
+                if (contactFlagOfI && updateHistory) contactFlagOfI[jj] = 0;
                 continue;
             }
+            if (contactFlagOfI && updateHistory) contactFlagOfI[jj] = 1;
             const int jtype = type[j];
             const double r = std::sqrt(rsq);
             const double rinv = 1.0 / r;

@@ -29,6 +29,9 @@ add_test(NAME denseDemFoam.restartConservative
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} conservative)
 add_test(NAME denseDemFoam.restartIdealGas
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} idealGas)
+# demSetup minimal (forces only before each sub-cycle) against full (LIGGGHTS set up again): run_dem_setup.sh.
+add_test(NAME denseDemFoam.demSetupMinimalMatchesFull
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_dem_setup.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 # Gas mass of the ideal gas in a bubbling bed: dM = dt (in - out) every flow step (run_ideal_gas_mass.sh).
 add_test(NAME denseDemFoam.idealGasMass
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_ideal_gas_mass.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
@@ -36,7 +39,7 @@ add_test(NAME denseDemFoam.idealGasMass
 add_test(NAME denseDemFoam.fallingSlabContinuity
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_falling_slab.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(denseDemFoam.restart denseDemFoam.restartConservative denseDemFoam.restartIdealGas
-                     denseDemFoam.idealGasMass denseDemFoam.fallingSlabContinuity PROPERTIES LABELS "foam;cfdDem;solver"
+                     denseDemFoam.demSetupMinimalMatchesFull denseDemFoam.idealGasMass denseDemFoam.fallingSlabContinuity PROPERTIES LABELS "foam;cfdDem;solver"
                      PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 600)
 # Momentum exchange (issue #4 Deliver 2): conservative |P - G_prev|/|G_prev| <= 1e-12 every flow step, the
 # semi-implicit mismatch reported and larger, the K dt_flow/m >= 1 fallback named (run_momentum_exchange.sh).

@@ -25,6 +25,7 @@ unknown_drag|constant/couplingProperties|s/dragModel           ErgunWenYu;/dragM
 missing_gas_density|constant/couplingProperties|/gasDensity/d|Entry 'gasDensity' not found in dictionary "[^"]*constant/couplingProperties"
 negative_viscosity|constant/couplingProperties|s/gasViscosity        1.8e-5;/gasViscosity        -1e-5;/|gasViscosity = -1e-05 is outside \(0, inf\) Pa s
 unknown_momentum_exchange|constant/couplingProperties|s/^minVoidFraction     0.3;/minVoidFraction     0.3;\nmomentumExchange    implicit;/|momentumExchange: unknown mode 'implicit' \(valid: conservative, semiImplicit\) in [^ ]*constant/couplingProperties
+unknown_dem_setup|constant/couplingProperties|s/^minVoidFraction     0.3;/minVoidFraction     0.3;\ndemSetup            partial;/|demSetup: unknown mode 'partial' \(valid: minimal, full\) in [^ ]*constant/couplingProperties
 void_fraction_limit|constant/couplingProperties|s/minVoidFraction     0.3;/minVoidFraction     1.2;/|minVoidFraction = 1.2 is outside \(0.05, 0.9\]
 missing_script|constant/couplingProperties|s/in.liggghts/in.missing/|cannot open the LIGGGHTS input script '.*constant/liggghts/in.missing'
 step_not_a_multiple|system/controlDict|s/^deltaT          1e-4;/deltaT          1.5e-5;/|flow time step \(1.5e-05 s\) is not an integer multiple of the DEM time step \(1e-05 s\)

@@ -24,3 +24,9 @@ add_test(NAME liggghts.mpi.serialMatchesTwoRanks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_serial_np2.sh $<TARGET_FILE:denseLiggghts>)
 set_tests_properties(liggghts.mpi.serialMatchesTwoRanks PROPERTIES LABELS "liggghts;mpi" TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "PASS" RUN_SERIAL TRUE)
+
+# Tangential contact history kept through neighbour-list builds and run set-ups (history/run_history.sh).
+add_test(NAME liggghts.contactHistoryKeptAcrossBuilds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/history/run_history.sh $<TARGET_FILE:denseLiggghts>)
+set_tests_properties(liggghts.contactHistoryKeptAcrossBuilds PROPERTIES LABELS "liggghts" TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL")

@@ -34,24 +34,25 @@ reconstructPar, the gas (OpenFOAM) and the particles (LIGGGHTS `processors`) cut
   graded mesh: the same case on a graded mesh stops at start-up with the message that -parallel needs a
   uniform Cartesian mesh (a serial run takes any mesh)
 
-Checks at the end time (default 0.02 s: 200 flow steps, 4000 DEM steps), each np = 2 run against its
-serial run: the gas fields alpha, U, p, Ksl, Us (max |difference| <= field tolerance x max |serial field|),
-every particle's position (max |difference| <= position tolerance) and velocity (reported), the particle
-count and sum d^3 (identical), and in every flow-step line of every log: the particle count unchanged and
+Checks, each np = 2 run against its serial run, at half time and at the end (ctest: 0.02 s, 200 flow
+steps, 4000 DEM steps; the particles migrate between the DEM ranks only in the second half): the gas
+fields alpha, U, p, Ksl, Us (max |difference| <= field tolerance x max |serial field|), every particle's
+position (max |difference| <= position tolerance) and velocity (reported), the particle count and sum d^3
+(identical), and in every flow-step line of every log: the particle count unchanged and
 |mapped/particle volume - 1| <= 1e-12. Also: both gas subdomains hold solids, particles migrated between
 the DEM ranks (the per-rank counts in the log change), some particles went to both gas ranks, and no
 liggghts.restart lies in processor*/.
 
-Tolerances (TOLERANCES): the DEM is chaotic, so a round-off difference grows (here about 100x per 0.01 s:
-1.1e-12 m at 0.01 s, 1.4e-10 m at 0.02 s, 8.6e-4 m at 0.05 s); a wrong exchange shows at once (ids numbered by
-create_atoms, which differ between decompositions, gave 6 cm after 20 flow steps). divided: 1e-8 m and
-1e-6 of the field. diffused: 1e-6 m and 1e-4: its Gaussian is cut off at 3 sigma, so a cell whose centre
-sits at the cut-off gets 1.1% weight or none, and the serial run's cell centres (OpenFOAM's, from the
-points) and the parallel run's (the lattice's) differ in the last bit: a flip at one cut-off gave
-2.8e-7 m and 1.9e-5 of Us at 0.02 s in another decomposition (docs/parallel.md). conservative: 1e-8 m
-and 1e-5: the same round-off grows faster along this trajectory (measured 3.3e-12 m at 0.01 s, 4.6e-9 m and
-2.5e-6 of Us at 0.02 s), while its gas and particle impulses agree to 1.5e-14 on 2 ranks
-(denseDemFoam.momentumExchange).
+Tolerances: the DEM is chaotic, so a round-off difference grows. Since the tangential contact history is
+kept through neighbour-list builds (22 December, evening) it grows about 1000x from 0.01 to 0.02 s here
+(3e-12 to 6e-9 m; 1.7e-9 to 1.2e-5 of Us; conservative 5e-12 to 3e-6 m), so the tight check is made at
+half time (TOLERANCES), where a wrong exchange still shows at once (ids numbered by create_atoms, which
+differ between decompositions, gave 6 cm after 20 flow steps), and the end, after the migrations, gets a
+gross check (AT_END: 1e-4 m and 1e-2). divided and conservative at half time: 1e-9 m and 1e-6 of the field
+(measured at 0.01 s: at most 6.4e-12 m and 1.7e-9). diffused: 1e-6 m and 1e-4: its Gaussian is cut off at
+3 sigma, so a cell whose centre sits at the cut-off gets 1.1% weight or none, and the serial run's cell
+centres (OpenFOAM's, from the points) and the parallel run's (the lattice's) differ in the last bit: a
+flip at one cut-off gave 2.8e-7 m and 1.9e-5 of Us at 0.02 s in another decomposition (docs/parallel.md).
 Prints the measured differences and PASS or FAIL."""
 import math
 import os
@@ -68,8 +69,9 @@ import mpicase  # noqa: E402
 from run_mpi import environment, sh  # noqa: E402  (the MPI environment and the logged run of the TFM/MFM test)
 
 FIELDS = ("alpha", "U", "p", "Ksl", "Us")
-TOLERANCES = {"divided": (1e-8, 1e-6), "diffused-binary": (1e-6, 1e-4), "idealGas-binary": (1e-6, 1e-4),
-              "conservative": (1e-8, 1e-5)}  # (position [m], field [-])
+TOLERANCES = {"divided": (1e-9, 1e-6), "diffused-binary": (1e-6, 1e-4), "idealGas-binary": (1e-6, 1e-4),
+              "conservative": (1e-9, 1e-6)}  # (position [m], field [-]) at half time
+AT_END = {k: (max(p, 1e-4), max(f, 1e-2)) for k, (p, f) in TOLERANCES.items()}  # at the end: a gross check
 CELL_VOLUME = 0.005 * 0.005 * 0.015
 HEADER = "FoamFile { version 2.0; format ascii; class %s; object %s; }\n"
 
@@ -228,7 +230,7 @@ def main():
                     ok &= here and not stray
                 else:
                     good = good and sh(par, case, env, "log.denseDemFoam")
-                good = good and sh(["reconstructPar", "-latestTime"], case, env, "log.reconstructPar")
+                good = good and sh(["reconstructPar"], case, env, "log.reconstructPar")
             if not good:
                 return False
             if "\nEnd" not in open(os.path.join(case, "log.denseDemFoam")).read():
@@ -299,40 +301,42 @@ def main():
         print("graded mesh, np = 2: %s" % ("stops with the uniform-mesh message" if stopped else "DID NOT STOP as expected"))
         ok &= stopped
 
-        for variant in ("divided", "diffused-binary", "idealGas-binary", "conservative"):
-            ptol, ftol = TOLERANCES[variant]
-            serial = cases[(variant, "serial")]
-            ref = particles(os.path.join(serial, tend, "particles.dump"))
-            for (v, name), case in cases.items():
-                if v != variant or name == "serial":
-                    continue
-                # Both gas subdomains hold solids at the end.
-                lows = []
-                for p in ("processor0", "processor1"):
-                    a, _ = mpicase.read_internal(os.path.join(case, p, tend, "alpha"))
-                    lows.append(min(a))
-                par = particles(os.path.join(case, tend, "particles.dump"))
-                same_ids = sorted(par) == sorted(ref)
-                dx = dv = 0.0
-                if same_ids:
-                    for k, a in ref.items():
-                        b = par[k]
-                        dx = max(dx, max(abs(a[i] - b[i]) for i in range(3)))
-                        dv = max(dv, max(abs(a[i] - b[i]) for i in range(3, 6)))
-                mass = sum(a[6] ** 3 for a in ref.values()), sum(a[6] ** 3 for a in par.values())
-                print("%s, %s: %d / %d particles (same ids: %s), sum d^3 equal: %s; max |dx| %.3e m, max |dv| %.3e "
-                      "m/s; smallest void fraction of gas subdomain 0 / 1: %.3f / %.3f"
-                      % (variant, name, len(ref), len(par), "yes" if same_ids else "NO",
-                         "yes" if mass[0] == mass[1] else "NO", dx, dv, lows[0], lows[1]))
-                ok &= same_ids and mass[0] == mass[1] and dx <= ptol and max(lows) < 0.9
-                d = mpicase.compare(os.path.join(serial, tend), os.path.join(case, tend), FIELDS)
-                parts = []
-                for f in FIELDS:
-                    diff, big = d[f]
-                    rel = diff / big if big > 0 else (0.0 if diff == 0 else float("inf"))
-                    parts.append("%s %.2e" % (f, rel))
-                    ok &= rel <= ftol
-                print("    gas fields, max |np=1 - np=2| / max |np=1|: " + ", ".join(parts))
+        # at half time with the tolerances of TOLERANCES, at the end with those of AT_END (module docstring)
+        for when, t, tolerances in (("half time", half, TOLERANCES), ("end", tend, AT_END)):
+            for variant in ("divided", "diffused-binary", "idealGas-binary", "conservative"):
+                ptol, ftol = tolerances[variant]
+                serial = cases[(variant, "serial")]
+                ref = particles(os.path.join(serial, t, "particles.dump"))
+                for (v, name), case in cases.items():
+                    if v != variant or name == "serial":
+                        continue
+                    # Both gas subdomains hold solids.
+                    lows = []
+                    for p in ("processor0", "processor1"):
+                        a, _ = mpicase.read_internal(os.path.join(case, p, t, "alpha"))
+                        lows.append(min(a))
+                    par = particles(os.path.join(case, t, "particles.dump"))
+                    same_ids = sorted(par) == sorted(ref)
+                    dx = dv = 0.0
+                    if same_ids:
+                        for k, a in ref.items():
+                            b = par[k]
+                            dx = max(dx, max(abs(a[i] - b[i]) for i in range(3)))
+                            dv = max(dv, max(abs(a[i] - b[i]) for i in range(3, 6)))
+                    mass = sum(a[6] ** 3 for a in ref.values()), sum(a[6] ** 3 for a in par.values())
+                    print("%s, %s, t = %s s (%s): %d / %d particles (same ids: %s), sum d^3 equal: %s; max |dx| %.3e m "
+                          "(limit %g), max |dv| %.3e m/s; smallest void fraction of gas subdomain 0 / 1: %.3f / %.3f"
+                          % (variant, name, t, when, len(ref), len(par), "yes" if same_ids else "NO",
+                             "yes" if mass[0] == mass[1] else "NO", dx, ptol, dv, lows[0], lows[1]))
+                    ok &= same_ids and mass[0] == mass[1] and dx <= ptol and max(lows) < 0.9
+                    d = mpicase.compare(os.path.join(serial, t), os.path.join(case, t), FIELDS)
+                    parts = []
+                    for f in FIELDS:
+                        diff, big = d[f]
+                        rel = diff / big if big > 0 else (0.0 if diff == 0 else float("inf"))
+                        parts.append("%s %.2e" % (f, rel))
+                        ok &= rel <= ftol
+                    print("    gas fields, max |np=1 - np=2| / max |np=1| (limit %g): %s" % (ftol, ", ".join(parts)))
     finally:
         shutil.rmtree(work, ignore_errors=True)
     return ok

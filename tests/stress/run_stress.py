@@ -285,6 +285,8 @@ DEM_OVERLAP = ("created overlapping", r"are created overlapping by .* would blow
                r"Remedy: create the particles without overlap")
 DEM_OUTSIDE = ("left the mesh", r"is outside the gas mesh: created outside it, or it went through a wall",
                r"Remedy: create the particles inside the mesh")
+DEM_LOST = ("left the DEM box", r"particles left the DEM box inside a flow step \(they went through a wall",
+            r"Remedy: create the particles inside the mesh without overlap")
 DEM_NO_ROOM = ("no room", r"do not fit in the mesh", r"Remedy: fewer or smaller particles")
 
 TFM, MFM, DEM = "denseTfmFoam", "denseMfmFoam", "denseDemFoam"
@@ -397,7 +399,7 @@ def dem_rows():
                                           "lattice sc 0.002 origin 0.5 0.5 0.5",
                                           "region fill block 0 0.05 0 0.04 0 0.015 units box",
                                           "create_atoms 1 region fill"]),
-             stops=[DEM_OUTSIDE]),
+             stops=[DEM_OUTSIDE, DEM_LOST]),
         Case("dem_empty", DEM, "zero particles",
              "restartBubbling without create_atoms (0 particles), gas at 1.4 m/s, 0.02 s",
              lambda c, b: dem_case(c, atoms=None, end_time=0.02)),

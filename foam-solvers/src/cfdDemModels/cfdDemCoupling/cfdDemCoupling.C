@@ -307,6 +307,15 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
         conservative_ = exchange == "conservative";
         drag.conservative = conservative_;
     }
+    // demSetup minimal (default): a full LIGGGHTS set-up only on the first sub-cycle and after a write,
+    // else only the forces anew; full: before every sub-cycle (DemBridge::evolve, docs/cfd-dem.md).
+    const word demSetup(dict_.getOrDefault<word>("demSetup", "minimal"));
+    if (demSetup != "minimal" && demSetup != "full")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "demSetup: unknown mode '" << demSetup << "' (valid: minimal, full) in "
+            << dict_.objectPath() << exit(FatalIOError);
+    }
     // Benchmarking only (issue 9 §2, bench/skip): the monodisperse skip of the Sauter mean switched off.
     forcePolydisperse_ = dict_.getOrDefault<Switch>("benchmarkDisableSkips", false);
     if (forcePolydisperse_)
@@ -336,6 +345,12 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
             Info<< "CFD-DEM coupling: DEM resumed from " << restart << endl;
         }
         dem_->addDrag(drag);
+        dem_->setDemSetup
+        (
+            demSetup == "full"
+          ? denseBed::liggghts::DemBridge::DemSetup::full
+          : denseBed::liggghts::DemBridge::DemSetup::minimal
+        );
     }
     catch (const std::exception& e)
     {
@@ -388,6 +403,7 @@ Foam::cfdDemCoupling::cfdDemCoupling(const fvMesh& mesh, const Time& runTime)
         << " (LIGGGHTS log: " << (casePath/"log.liggghts") << ")" << nl
         << "    drag " << drag.law << ", void-fraction kernel " << kernel_->name()
         << ", momentum exchange " << (conservative_ ? "conservative" : "semiImplicit")
+        << ", DEM set-up " << demSetup
         << ", " << clock_->demStepsPerFlowStep() << " DEM steps of "
         << dem_->timestep() << " s per flow step, " << dem_->globalCount()
         << " particles" << nl;

@@ -17,6 +17,7 @@ Description
         gasViscosity        1.8e-5;        // [Pa s]
         minVoidFraction     0.3;           // below it solids are moved to neighbours
         momentumExchange    conservative;  // conservative (default) | semiImplicit (docs/cfd-dem.md)
+        demSetup            minimal;       // minimal (default) | full: LIGGGHTS set-up before each sub-cycle
 
     equationOfState idealGas (models.md §2.1, the thesis gas): rho_g = p M/(R T)
     with p the absolute pressure (0/p in Pa, e.g. 101325 at the outlet),
