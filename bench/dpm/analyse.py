@@ -104,8 +104,8 @@ def chunked_log_times(case, solver):
     chunk's ExecutionTime and ClockTime start again at 0, so every chunk is offset by the totals before it
     (a chunk's steps after its last write are repeated by the next one and counted once, from that one)."""
     single = os.path.join(case, "log." + solver)
-    chunks = sorted(glob.glob(single + ".[0-9]*"), key=lambda f: int(f.rsplit(".", 1)[1]))
-    chunks = [f for f in chunks if not f.endswith(".time")]
+    chunks = [f for f in glob.glob(single + ".[0-9]*") if f.rsplit(".", 1)[1].isdigit()]
+    chunks.sort(key=lambda f: int(f.rsplit(".", 1)[1]))
     if not chunks:
         return log_times(single)
     out, cpu0, wall0 = [], 0.0, 0.0

@@ -4,8 +4,9 @@
 # (1.95 U_mf) at 1.2 s and is held until 2.4 s. Why this procedure, and the runs behind it: umfRamp/README.md.
 #  - pressure at the distributor: the area average on the inlet face. The face pressure includes the
 #    pressure drop over the lowest half cell (pEqn.H: the face momentum balance with the cell's drag), so
-#    the lowest cell row gets its full gas support; on 5 mm cells the floor still carries 3.7% of the
-#    weight against 1.4% on these 2.5 mm cells (README). The pressure extrapolated from the two lowest
+#    the lowest cell row gets its full gas support; on 5 mm cells the floor still carried 3.7% of the
+#    weight against 1.4% on these 2.5 mm cells (README; 1.8% with the contact history kept). The
+#    pressure extrapolated from the two lowest
 #    cell rows is printed as a cross-check;
 #  - plateau: the pressure drop averaged over t = 1.6 .. 2.4 s, less the two terms of the bed's vertical
 #    momentum balance that are not its weight and that a long average in a tall column would remove: the
