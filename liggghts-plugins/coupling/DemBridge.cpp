@@ -253,7 +253,6 @@ void DemBridge::evolve(int steps) {
     if (fullSetup_ || setupMode_ == DemSetup::full || update->first_update == 0) {
         std::snprintf(line, sizeof line, "run %d post no", steps);
         run(line);
-        ++fullSetups_;
     } else {
         // the run's step window as Run::command sets it, which the fixes' setup() reads (drag/dense: the
         // duration of its frozen drag and the step of the last half kick)
@@ -273,7 +272,6 @@ void DemBridge::evolve(int steps) {
         }
         std::snprintf(line, sizeof line, "run %d pre no post no", steps);
         run(line);
-        ++minimalSetups_;
     }
     fullSetup_ = false;
 }

@@ -60,8 +60,6 @@ public:
     enum class DemSetup { minimal, full };
     void setDemSetup(DemSetup mode) { setupMode_ = mode; }
     void evolve(int steps);
-    long fullSetups() const { return fullSetups_; }        // runs that began with a full set-up
-    long minimalSetups() const { return minimalSetups_; }  // runs that began with the forces only
 
     // The drag impulse and (conservative) the frozen/semi-implicit split of the last evolve(). Collective.
     ExchangeReport exchangeReport();
@@ -107,7 +105,6 @@ private:
     LAMMPS_NS::LAMMPS* lmp_ = nullptr;
     bool fullSetup_ = true;
     DemSetup setupMode_ = DemSetup::minimal;
-    long fullSetups_ = 0, minimalSetups_ = 0;
     LAMMPS_NS::FixDragDense* drag_ = nullptr;
 };
 
